@@ -1,0 +1,119 @@
+#pragma once
+/// @file case_config.hpp
+/// Case files (YAML) with `key=value` overrides, and the resolved parameters of a run.
+#include <yaml-cpp/yaml.h>
+
+#include <map>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "mrmps/particles.hpp"
+
+namespace mrmps {
+
+/// Bad input: the message names the key and where it came from (file and line).
+struct CaseError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// A YAML tree with typed look-ups. Every key read is recorded, so keys never read are
+/// reported as unknown (check_unknown) and the resolved tree can be written back.
+class Config {
+ public:
+  /// Load `file` and apply `overrides` ("a.b.c=value", value parsed as YAML).
+  Config(const std::string& file, const std::vector<std::string>& overrides);
+
+  bool has(const std::string& path) const;
+  double get_double(const std::string& path, double def);
+  double require_double(const std::string& path);
+  int get_int(const std::string& path, int def);
+  bool get_bool(const std::string& path, bool def);
+  std::string get_string(const std::string& path, const std::string& def);
+  /// A vector of `dim` numbers; missing components are an error.
+  Vec3 require_vec(const std::string& path, int dim);
+  Vec3 get_vec(const std::string& path, int dim, const Vec3& def);
+  /// Number of entries of a sequence (0 when absent).
+  std::size_t count(const std::string& path);
+  /// A map of scalars (the `petsc:` block); all its keys count as known.
+  std::vector<std::pair<std::string, std::string>> get_map(const std::string& path);
+
+  /// Throw CaseError for the first key present in the file that nothing read.
+  void check_unknown() const;
+  /// "file F, line L" or "command line override".
+  std::string where(const std::string& path) const;
+  /// The tree with every key that was read, defaults included.
+  std::string resolved_yaml() const;
+  const std::string& file() const { return file_; }
+  const std::string& text() const { return text_; }
+
+  [[noreturn]] void fail(const std::string& path, const std::string& msg) const;
+
+ private:
+  YAML::Node lookup(const std::string& path) const;
+  YAML::Node scalar(const std::string& path) const;
+  template <class T>
+  T convert(const std::string& path, const char* type_name) const;
+  void record(const std::string& path, const std::string& value);
+  void walk_unknown(const YAML::Node& n, const std::string& path) const;
+
+  std::string file_, text_;
+  YAML::Node root_;
+  std::set<std::string> overridden_;
+  std::set<std::string> used_;
+  std::map<std::string, std::string> resolved_;
+};
+
+/// An axis-aligned box.
+struct Box {
+  Vec3 min = Vec3::Zero(), max = Vec3::Zero();
+  bool contains(const Vec3& x) const {
+    return (x.array() >= min.array()).all() && (x.array() <= max.array()).all();
+  }
+};
+
+/// All parameters of a run, resolved from the case file and overrides.
+/// Each field names its case key; docs/case-reference.md documents them.
+struct CaseParams {
+  std::string case_file, name;
+  int dim = 2;                     ///< dimension
+  double rho = 1000;               ///< fluid.density
+  double nu = 1e-6;                ///< fluid.viscosity (kinematic)
+  Vec3 gravity{0, -9.81, 0};       ///< fluid.gravity
+  double spacing = 0;              ///< particles.spacing (l0)
+  double re_factor = 2.1;          ///< kernel.re (re / l0): PND, gradient, divergence, surface
+  double re_lap_factor = 4.0;      ///< kernel.re_lap (re_lap / l0): Laplacian
+  Box tank;                        ///< geometry.tank.min/max: inner faces of the walls
+  int wall_layers = 3;             ///< geometry.tank.layers (1 wall + dummies)
+  std::vector<Box> fluid;          ///< geometry.fluid[].min/max
+  std::vector<Box> obstacles;      ///< geometry.obstacles[].min/max
+  double gamma = 0.01;             ///< ppe.gamma of Eq 9
+  bool clamp_negative = true;      ///< ppe.clamp_negative
+  double surface_pnd_low = 0.80;   ///< free_surface.pnd_low (n < low n0: surface)
+  double surface_pnd_high = 0.97;  ///< free_surface.pnd_high (n >= high n0: interior)
+  double surface_alpha = 0.9;      ///< free_surface.alpha (|F| > alpha |F|0)
+  bool initial_hydrostatic = true; ///< initial.hydrostatic: fluid boxes start at rho g depth
+  double t_end = 0;                ///< time.end
+  double dt_fixed = 0;             ///< time.dt (0: adaptive)
+  double courant = 0.2;            ///< time.courant
+  double pressure_courant = 0.2;   ///< time.pressure_courant (dt <= C_p l0 / sqrt(Pmax/rho))
+  double dt_max = 0;               ///< time.dt_max (0: C sqrt(l0/|g|))
+  double viscous_factor = 0.125;   ///< time.viscous_factor
+  long max_steps = -1;             ///< time.max_steps (-1: no limit)
+  std::string out_dir;             ///< output.dir
+  double out_interval = 0;         ///< output.interval (simulated seconds)
+  long out_every_steps = 0;        ///< output.every_steps (0: off)
+  double progress_seconds = 5;     ///< output.progress_seconds (wall clock)
+  std::vector<std::pair<std::string, std::string>> petsc;  ///< petsc: block
+  std::string resolved_yaml;       ///< the resolved tree, for the output directory
+  std::string case_text;           ///< the case file as given
+
+  int vertical() const { return dim - 1; }
+};
+
+/// Read and validate a case; throws CaseError naming key, file and line.
+CaseParams read_case(const std::string& file, const std::vector<std::string>& overrides);
+
+}  // namespace mrmps

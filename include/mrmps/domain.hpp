@@ -1,0 +1,91 @@
+#pragma once
+/// @file domain.hpp
+/// Domain decomposition: background cells partitioned with METIS, migration of particles
+/// between ranks, and ghost layers by halo exchange (method notes section 9).
+#include <mpi.h>
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "mrmps/particles.hpp"
+
+namespace mrmps {
+
+/// A uniform grid of background cells covering the region particles may occupy.
+struct CellGrid {
+  Vec3 origin = Vec3::Zero();
+  double h = 1;                    ///< cell side: the largest pair radius
+  std::array<long, 3> n{1, 1, 1};  ///< cells per axis (n[2] = 1 in 2D)
+  int dim = 2;
+
+  long count() const { return n[0] * n[1] * n[2]; }
+  /// Cell of a point, or -1 outside the grid.
+  long cell_of(const Vec3& x) const;
+  std::array<long, 3> coords(long c) const { return {c % n[0], (c / n[0]) % n[1], c / (n[0] * n[1])}; }
+  long index(const std::array<long, 3>& a) const { return a[0] + n[0] * (a[1] + n[1] * a[2]); }
+  /// Cells of the 3^D stencil around c (c included), inside the grid.
+  void stencil(long c, std::vector<long>& out) const;
+};
+
+/// A run stops with this when the state cannot go on (particle left the domain, ...).
+struct RunError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// Collective error check: when any rank has a non-empty `local_error`, every rank throws
+/// RunError with the message of the lowest such rank. Keeps all ranks in step on failure.
+void collective_error(MPI_Comm comm, const std::string& local_error);
+
+/// Ownership of cells by ranks, and the communication plans built from it.
+class Domain {
+ public:
+  Domain(MPI_Comm comm, const CellGrid& grid);
+
+  /// Partition the cells with METIS_PartGraphKway on the cell graph (face neighbours),
+  /// vertex weights = particle counts of `counts` (global, per cell). 1 rank: all cells own.
+  void partition(const std::vector<long>& counts);
+  /// Keep the particles of `all` that lie in this rank's cells (all ranks hold `all`).
+  Particles select_owned(const Particles& all) const;
+
+  /// Send owned particles whose cell belongs to another rank to that rank; drops ghosts.
+  /// Throws RunError for a particle outside the grid or moved past a neighbour rank.
+  void migrate(Particles& P, long step);
+  /// Order owned particles by cell (counting sort): memory locality for every loop.
+  void sort_by_cell(Particles& P) const;
+  /// Create ghosts: copies of owned particles in cells next to other ranks' cells.
+  void build_halo(Particles& P);
+
+  /// Refresh the ghost entries of one field from their owners (after build_halo).
+  template <class T>
+  void exchange(std::vector<T>& field) const {
+    exchange_bytes(reinterpret_cast<char*>(field.data()), sizeof(T));
+  }
+
+  const CellGrid& grid() const { return grid_; }
+  int rank() const { return rank_; }
+  int nranks() const { return size_; }
+  MPI_Comm comm() const { return comm_; }
+  int owner(long cell) const { return cell_owner_[cell]; }
+  const std::vector<int>& neighbor_ranks() const { return neighbor_ranks_; }
+  /// Ghost particles sent in the last halo (summed over neighbours).
+  std::size_t halo_sent() const;
+
+ private:
+  void build_neighbor_sets();
+  void exchange_bytes(char* data, std::size_t elem) const;
+
+  MPI_Comm comm_;
+  int rank_ = 0, size_ = 1;
+  CellGrid grid_;
+  std::vector<int> cell_owner_;
+  std::vector<int> neighbor_ranks_;                 ///< sorted
+  std::vector<std::vector<int>> cell_send_slots_;  ///< per cell: indices into neighbor_ranks_
+  // Halo plan: for each neighbour slot, local indices sent; ghosts received per slot.
+  std::vector<std::vector<int32_t>> send_index_;
+  std::vector<int> recv_count_;
+  std::size_t ghost_begin_ = 0;
+};
+
+}  // namespace mrmps

@@ -1,0 +1,26 @@
+#pragma once
+/// @file free_surface.hpp
+/// Free-surface detection, Eqs 14-15 combined with a PND rule (method notes section 4).
+#include <vector>
+
+#include "mrmps/operators.hpp"
+
+namespace mrmps {
+
+/// Thresholds of the detection rule (case keys free_surface.*).
+struct SurfaceRule {
+  double pnd_low = 0.80;   ///< n < pnd_low n0: surface
+  double pnd_high = 0.97;  ///< n >= pnd_high n0: interior
+  double alpha = 0.9;      ///< in between: surface if |F| > alpha |F|0 (Eq 15)
+};
+
+/// The asymmetry vector F_i of Eq 14 (with the size factor of Eq 19).
+Vec3 surface_vector(const MpsModel& m, const Particles& P, const NeighborList& nl, std::size_t i);
+
+/// Flag owned fluid, wall and body particles as free surface (P.free_surface), from their
+/// number density P.number_density and Eq 14. Dummies are never surface (not in the PPE).
+/// Returns the number of owned surface particles.
+std::size_t detect_free_surface(const MpsModel& m, const SurfaceRule& rule, Particles& P,
+                                const NeighborList& nl);
+
+}  // namespace mrmps

@@ -1,0 +1,30 @@
+#pragma once
+/// @file neighbor_search.hpp
+/// Cell-list neighbour search over owned + ghost particles. Lists are sorted by global id
+/// so that every sum over neighbours runs in an order independent of the partition.
+#include <cstdint>
+#include <vector>
+
+#include "mrmps/domain.hpp"
+#include "mrmps/particles.hpp"
+
+namespace mrmps {
+
+/// Neighbour lists of the owned particles in CSR form: the neighbours of owned particle i
+/// are index[offset[i] .. offset[i+1]), local indices into owned + ghosts.
+struct NeighborList {
+  std::vector<std::size_t> offset;
+  std::vector<int32_t> index;
+
+  std::size_t count(std::size_t i) const { return offset[i + 1] - offset[i]; }
+  const int32_t* begin(std::size_t i) const { return index.data() + offset[i]; }
+  const int32_t* end(std::size_t i) const { return index.data() + offset[i + 1]; }
+};
+
+/// Build neighbour lists of the owned particles: every j != i with |r_j - r_i| < the pair
+/// radius of (i, j) for `radius_factor` (the largest radius used: re_lap), sorted by id.
+/// `grid` must have cells no smaller than that radius.
+void build_neighbor_list(const Particles& P, const CellGrid& grid, double radius_factor,
+                         NeighborList& out);
+
+}  // namespace mrmps

@@ -1,0 +1,98 @@
+#pragma once
+/// @file operators.hpp
+/// MPS particle interaction models: PND (Eq 4), gradient (Eqs 5, 18), divergence (Eq 6),
+/// Laplacian (Eqs 7, 20), with the averaged radii (Eqs 16-17) and size factor (Eq 19).
+/// One code path serves uniform and multi-resolution particles: for equal sizes the size
+/// factor is exactly 1 and the pair radius the particle's own.
+#include <vector>
+
+#include "mrmps/case_config.hpp"
+#include "mrmps/kernel.hpp"
+#include "mrmps/neighbor_search.hpp"
+#include "mrmps/particles.hpp"
+
+namespace mrmps {
+
+/// Model constants of a run: radii factors, lattice constants, fluid properties.
+struct MpsModel {
+  int dim = 2;
+  double rho = 1000, nu = 0;
+  Vec3 gravity = Vec3::Zero();
+  double re_factor = 2.1, re_lap_factor = 4.0;
+  LatticeConstants at_re;   ///< n0, |F|0 for PND, gradient, divergence, surface
+  LatticeConstants at_lap;  ///< n0 and lambda0/l0^2 for the Laplacian
+
+  static MpsModel from_case(const CaseParams& p);
+  double re(double L) const { return re_factor * L; }
+  double re_lap(double L) const { return re_lap_factor * L; }
+  double mass(double L) const { return particle_mass(rho, L, dim); }
+  double lambda0(double L) const { return at_lap.lambda0 * L * L; }  ///< lambda0 of a level
+};
+
+/// Geometry of one pair: r_ij = r_j - r_i and its length.
+struct Pair {
+  Vec3 r;
+  double dist;
+};
+
+/// Visit the neighbours j of owned particle i within the (pair) radius factor `k`:
+/// f(j, pair, W_ij, A_{j->i}), in neighbour-list (global id) order.
+template <class F>
+inline void for_each_neighbor(const MpsModel& m, const Particles& P, const NeighborList& nl,
+                              std::size_t i, double k, F f) {
+  const double Li = P.size[i], mi = m.mass(Li);
+  for (const int32_t* it = nl.begin(i); it != nl.end(i); ++it) {
+    const int32_t j = *it;
+    const double Lj = P.size[j];
+    const double re = pair_radius(k * Li, k * Lj);  // Eqs 16-17
+    const Vec3 r = P.position[j] - P.position[i];
+    const double d2 = r.squaredNorm();
+    if (d2 >= re * re) continue;
+    const double dist = std::sqrt(d2);
+    f(j, Pair{r, dist}, kernel_weight(dist, re), size_factor(mi, Li, m.mass(Lj), Lj));
+  }
+}
+
+/// <n>_i of Eq 4 with the size factor of Eq 19, for every owned particle.
+void number_density(const MpsModel& m, const Particles& P, const NeighborList& nl,
+                    std::vector<double>& n);
+
+/// Laplacian coefficient of the pair (i, j), Eq 7 / Eq 20 with lambda0 of each level:
+/// <lap phi>_i = sum_j c_ij (phi_j - phi_i).
+inline double laplacian_coefficient(const MpsModel& m, double Li, double Lj, double W) {
+  return 2.0 * m.dim / m.at_lap.n0 * W *
+         laplacian_pair_factor(m.mass(Li), Li, m.lambda0(Li), m.mass(Lj), Lj, m.lambda0(Lj));
+}
+
+/// <lap V>_i (Eqs 7, 20) of a vector field for every owned particle.
+void laplacian_vector(const MpsModel& m, const Particles& P, const NeighborList& nl,
+                      const std::vector<Vec3>& v, std::vector<Vec3>& out);
+
+/// <lap phi>_i (Eqs 7, 20) of a scalar field for every owned particle.
+void laplacian_scalar(const MpsModel& m, const Particles& P, const NeighborList& nl,
+                      const std::vector<double>& phi, std::vector<double>& out);
+
+/// <div V>_i of Eq 6 (with Eq 19) for every owned particle.
+void divergence(const MpsModel& m, const Particles& P, const NeighborList& nl,
+                const std::vector<Vec3>& v, std::vector<double>& out);
+
+/// Conservative pressure gradient of Eq 18 (Eq 5 for equal sizes) for every owned particle.
+void pressure_gradient(const MpsModel& m, const Particles& P, const NeighborList& nl,
+                       const std::vector<double>& p, std::vector<Vec3>& out);
+
+/// Plain gradient D/n0 sum (phi_j - phi_i) r_ij W / r^2 (Eq 5 with phi_j - phi_i): a test
+/// operator for consistency on lattices; the solver uses pressure_gradient.
+void difference_gradient(const MpsModel& m, const Particles& P, const NeighborList& nl,
+                         const std::vector<double>& phi, std::vector<Vec3>& out);
+
+}  // namespace mrmps
+
+namespace mrmps {
+
+/// Wall boundary (docs/numerics.md): wall and dummy particles take the kernel-weighted mean
+/// of their fluid neighbours' pressure continued hydrostatically,
+/// P_s = sum_f W_sf (P_f + rho g.(r_s - r_f)) / sum_f W_sf (0 with no fluid neighbour),
+/// with W at the Laplacian radius. They enter Eq 5 with it, and the next PPE as Dirichlet values.
+void extrapolate_solid_pressure(const MpsModel& m, Particles& P, const NeighborList& nl);
+
+}  // namespace mrmps

@@ -1,0 +1,70 @@
+#pragma once
+/// @file ppe.hpp
+/// Pressure Poisson equation (Eq 9): distributed MATMPIAIJ assembly, KSP solve (prefix
+/// `pressure_`, CG + hypre BoomerAMG by default).
+#include <petscksp.h>
+
+#include <string>
+#include <vector>
+
+#include "mrmps/domain.hpp"
+#include "mrmps/operators.hpp"
+
+namespace mrmps {
+
+/// Parameters of the PPE (case keys ppe.*).
+struct PpeSettings {
+  double gamma = 0.01;          ///< weight of the PND term in Eq 9
+  bool clamp_negative = true;   ///< P < 0 set to 0 after the solve
+};
+
+/// Result of one pressure solve.
+struct PpeStats {
+  PetscInt iterations = 0;
+  PetscReal residual = 0;
+  PetscInt rows = 0;  ///< global unknowns
+  KSPConvergedReason reason = KSP_CONVERGED_ITERATING;
+};
+
+/// True for kinds whose particles are PPE unknowns (fluid that is not free surface).
+inline bool is_unknown_kind(int32_t kind) { return kind == kFluid; }
+/// True for solid particles (wall, dummy): Dirichlet values in the PPE.
+inline bool is_solid(int32_t kind) { return kind == kWall || kind == kDummy; }
+
+/// The assembled system of one step (matrix rows of this rank), kept for tests.
+class PressureSolver {
+ public:
+  explicit PressureSolver(MPI_Comm comm);
+  ~PressureSolver();
+  PressureSolver(const PressureSolver&) = delete;
+  PressureSolver& operator=(const PressureSolver&) = delete;
+
+  /// Number the unknowns (owned, in the PPE, not free surface) with global rows
+  /// (offset by MPI_Exscan) and refresh P.ppe_row of the ghosts.
+  PetscInt number_unknowns(Particles& P, const Domain& dom);
+  /// Assemble A = -m_i <lap>_i (Eq 7 / Eq 20 with lambda0, symmetric) over fluid unknowns and
+  /// the right-hand side b_i = -m_i [(1-gamma) rho/dt div V*_i - gamma rho/dt^2 (n_i - n0)/n0]
+  /// (Eq 9). Neighbours that are not unknowns are Dirichlet values: free-surface fluid (0)
+  /// and solid particles (their extrapolated pressure, P.pressure), moved to the right side.
+  void assemble(const MpsModel& m, const PpeSettings& s, const Particles& P, const NeighborList& nl,
+                const std::vector<double>& div_v, double dt);
+  /// Solve from the previous pressure as initial guess; writes P.pressure of owned particles
+  /// (0 on the free surface). Throws RunError (naming the step) when KSP fails.
+  PpeStats solve(const PpeSettings& s, Particles& P, long step);
+
+  Mat matrix() const { return A_; }
+  KSP ksp() const { return ksp_; }
+  /// Set up KSP on a trivial system so that every option is read, then report options
+  /// nobody used (misspelt or non-existent). Returns the unused option names.
+  std::vector<std::string> check_options();
+
+ private:
+  MPI_Comm comm_;
+  KSP ksp_ = nullptr;
+  Mat A_ = nullptr;
+  Vec x_ = nullptr, b_ = nullptr;
+  PetscInt row_begin_ = 0, n_local_ = 0, n_global_ = 0;
+  std::vector<int32_t> row_particle_;  ///< local row -> owned particle index
+};
+
+}  // namespace mrmps

@@ -1,0 +1,80 @@
+#pragma once
+/// @file solver.hpp
+/// The time loop of the improved MPS (section 2.4): prediction (Eqs 10-11), PPE (Eq 9),
+/// correction (Eqs 12-13), with migration and halo exchange between steps.
+#include <mpi.h>
+
+#include <memory>
+#include <ostream>
+#include <string>
+
+#include "mrmps/case_config.hpp"
+#include "mrmps/domain.hpp"
+#include "mrmps/free_surface.hpp"
+#include "mrmps/io.hpp"
+#include "mrmps/neighbor_search.hpp"
+#include "mrmps/operators.hpp"
+#include "mrmps/ppe.hpp"
+#include "mrmps/timers.hpp"
+
+namespace mrmps {
+
+/// Background cell grid of a case: covers the tank with its wall layers, and headroom
+/// of one tank height above it; cells are as large as the largest pair radius.
+CellGrid case_cell_grid(const CaseParams& p);
+
+/// A run: particles distributed over the ranks of `comm`, advanced step by step.
+class Simulation {
+ public:
+  Simulation(MPI_Comm comm, const CaseParams& p, std::ostream& log);
+
+  /// Advance to time.end (or time.max_steps), writing outputs and progress.
+  /// Returns 0, or 3 after a RunError (message printed, state written to crash.h5).
+  int run();
+  /// One time step (collective).
+  void advance();
+
+  const Particles& particles() const { return P_; }
+  double time() const { return t_; }
+  long step() const { return step_; }
+  double dt() const { return dt_; }
+  const PpeStats& last_ppe() const { return ppe_stats_; }
+  const MpsModel& model() const { return model_; }
+  const Domain& domain() const { return *dom_; }
+  PressureSolver& pressure_solver() { return ppe_; }
+  long long global_count() const;
+
+ private:
+  double next_dt();
+  void initial_hydrostatic_pressure();
+  void refresh_neighbors();
+  void write_output();
+  void progress(bool force);
+  void summary();
+
+  MPI_Comm comm_;
+  int rank_ = 0, nranks_ = 1;
+  CaseParams p_;
+  std::ostream& log_;
+  MpsModel model_;
+  SurfaceRule surface_;
+  PpeSettings ppe_settings_;
+  std::unique_ptr<Domain> dom_;
+  Particles P_;
+  NeighborList nl_;
+  PressureSolver ppe_;
+  PpeStats ppe_stats_;
+  PhaseTimers timers_;
+  FieldSeries series_;
+  std::vector<Vec3> work3_;
+  std::vector<double> work1_;
+  double t_ = 0, dt_ = 0, next_out_ = 0, l_min_ = 0;
+  long step_ = 0, last_out_step_ = -1;
+  long long ppe_iterations_ = 0;
+  double wall_start_ = 0, last_progress_ = 0, baseline_rss_kb_ = 0;
+};
+
+/// Peak resident memory of this process in kB.
+double peak_rss_kb();
+
+}  // namespace mrmps

@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# Shared helpers for mrmps scripts. Source this file:  source "$(dirname "$0")/common.sh"
+set -euo pipefail
+
+mrmps_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+export mrmps_root
+
+MRMPS_DEBIAN_PACKAGES=(
+  build-essential cmake ninja-build pkg-config
+  petsc-dev libopenmpi-dev openmpi-bin libmetis-dev libhdf5-openmpi-dev
+  libeigen3-dev libyaml-cpp-dev libgtest-dev
+  python3-h5py python3-matplotlib python3-numpy
+)
+
+# Install any missing Debian packages (quick no-op when everything is present).
+ensure_deps() {
+  local missing=() p status
+  for p in "${MRMPS_DEBIAN_PACKAGES[@]}"; do
+    status="$(dpkg-query -W -f='${db:Status-Status}' "$p" 2>/dev/null || true)"
+    [[ "$status" == "installed" ]] || missing+=("$p")
+  done
+  ((${#missing[@]} == 0)) && return 0
+  echo "ensure_deps: installing missing Debian packages: ${missing[*]}"
+  local sudo=()
+  if [[ "$(id -u)" -ne 0 ]]; then sudo=(sudo); fi
+  "${sudo[@]}" apt-get update
+  "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive \
+    apt-get install -y --no-install-recommends "${missing[@]}"
+}
+
+# Configure (if needed) and build the solver; the binary is $mrmps_root/build/mrmps.
+ensure_build() {
+  local root="$mrmps_root" build="$mrmps_root/build"
+  if [[ ! -f "$build/build.ninja" ]] || ! grep -q '^CMAKE_GENERATOR:INTERNAL=Ninja' "$build/CMakeCache.txt" 2>/dev/null; then
+    cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release
+  fi
+  cmake --build "$build" -j"$(nproc)"
+}
+
+# MPI environment suitable for containers / root / oversubscription.
+mpi_env() {
+  if [[ "$(id -u)" -eq 0 ]]; then
+    export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+  fi
+  export OMPI_MCA_rmaps_base_oversubscribe=1
+  export OMPI_MCA_btl_vader_single_copy_mechanism=none
+}
+
+# mrmps_mpirun NP cmd [args...]
+mrmps_mpirun() {
+  local np="$1"; shift
+  mpirun -np "$np" --oversubscribe --bind-to none "$@"
+}

@@ -1,0 +1,356 @@
+/// @file case_config.cpp
+/// Case reading: YAML tree, overrides, typed look-ups, validation (before any work).
+#include "mrmps/case_config.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace mrmps {
+namespace {
+
+std::vector<std::string> split_path(const std::string& path) {
+  std::vector<std::string> parts;
+  std::stringstream ss(path);
+  std::string s;
+  while (std::getline(ss, s, '.')) parts.push_back(s);
+  return parts;
+}
+
+bool is_index(const std::string& s) {
+  return !s.empty() && s.find_first_not_of("0123456789") == std::string::npos;
+}
+
+std::string join(const std::string& a, const std::string& b) { return a.empty() ? b : a + "." + b; }
+
+}  // namespace
+
+Config::Config(const std::string& file, const std::vector<std::string>& overrides) : file_(file) {
+  std::ifstream in(file);
+  if (!in) throw CaseError("case file '" + file + "': cannot be opened (missing or unreadable)");
+  std::stringstream buf;
+  buf << in.rdbuf();
+  text_ = buf.str();
+  try {
+    root_ = YAML::Load(text_);
+  } catch (const YAML::Exception& e) {
+    throw CaseError("case file '" + file + "', line " + std::to_string(e.mark.line + 1) +
+                    ", column " + std::to_string(e.mark.column + 1) +
+                    ": malformed YAML: " + e.msg);
+  }
+  if (!root_.IsMap()) throw CaseError("case file '" + file + "': the top level must be a map of keys");
+  for (const auto& ov : overrides) {
+    const auto eq = ov.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw CaseError("command line override '" + ov + "': expected key=value");
+    const std::string key = ov.substr(0, eq), value = ov.substr(eq + 1);
+    YAML::Node v;
+    try {
+      v = YAML::Load(value);
+    } catch (const YAML::Exception& e) {
+      throw CaseError("command line override of key '" + key + "': value '" + value +
+                      "' is not valid YAML: " + e.msg);
+    }
+    // Walk down, creating maps as needed; numeric segments index sequences.
+    const auto parts = split_path(key);
+    YAML::Node parent;
+    parent.reset(root_);
+    for (std::size_t k = 0; k + 1 < parts.size(); ++k) {
+      YAML::Node next;
+      if (is_index(parts[k]) && parent.IsSequence()) {
+        if (std::stoul(parts[k]) >= parent.size())
+          throw CaseError("command line override of key '" + key + "': list index " + parts[k] +
+                          " is out of range");
+        next.reset(parent[std::stoul(parts[k])]);
+      } else {
+        if (!parent[parts[k]].IsMap()) parent[parts[k]] = YAML::Node(YAML::NodeType::Map);
+        next.reset(parent[parts[k]]);
+      }
+      parent.reset(next);
+    }
+    if (is_index(parts.back()) && parent.IsSequence())
+      parent[std::stoul(parts.back())] = v;
+    else
+      parent[parts.back()] = v;
+    overridden_.insert(key);
+  }
+}
+
+YAML::Node Config::lookup(const std::string& path) const {
+  const YAML::Node undefined(YAML::NodeType::Undefined);
+  YAML::Node cur;
+  cur.reset(root_);
+  for (const auto& part : split_path(path)) {
+    const YAML::Node& c = cur;  // const access never creates entries
+    if (!c.IsDefined() || !(c.IsMap() || c.IsSequence())) return undefined;
+    if (c.IsSequence() && (!is_index(part) || std::stoul(part) >= c.size())) return undefined;
+    const YAML::Node next = c.IsSequence() ? c[std::stoul(part)] : c[part];
+    if (!next.IsDefined()) return undefined;  // also false for an invalid (missing) node
+    cur.reset(next);
+  }
+  return cur;
+}
+
+bool Config::has(const std::string& path) const {
+  const YAML::Node n = lookup(path);
+  return n.IsDefined() && !n.IsNull();
+}
+
+std::string Config::where(const std::string& path) const {
+  for (const auto& o : overridden_)
+    if (path == o || path.rfind(o + ".", 0) == 0) return "command line override";
+  const YAML::Node n = lookup(path);
+  std::string s = "case file '" + file_ + "'";
+  if (n.IsDefined() && n.Mark().line >= 0) s += ", line " + std::to_string(n.Mark().line + 1);
+  return s;
+}
+
+void Config::fail(const std::string& path, const std::string& msg) const {
+  throw CaseError(where(path) + ": key '" + path + "': " + msg);
+}
+
+void Config::record(const std::string& path, const std::string& value) {
+  used_.insert(path);
+  resolved_[path] = value;
+}
+
+YAML::Node Config::scalar(const std::string& path) const {
+  const YAML::Node n = lookup(path);
+  if (!n.IsScalar()) fail(path, "expected a single value");
+  return n;
+}
+
+template <class T>
+T Config::convert(const std::string& path, const char* type_name) const {
+  const YAML::Node n = scalar(path);
+  try {
+    return n.as<T>();
+  } catch (const YAML::Exception&) {
+    fail(path, std::string("expected ") + type_name + ", got '" + n.Scalar() + "'");
+  }
+}
+
+static std::string num(double v) {
+  std::ostringstream s;
+  s.precision(12);
+  s << v;
+  return s.str();
+}
+
+double Config::get_double(const std::string& path, double def) {
+  const double v = has(path) ? convert<double>(path, "a number") : def;
+  record(path, num(v));
+  return v;
+}
+
+double Config::require_double(const std::string& path) {
+  if (!has(path)) fail(path, "missing required key");
+  return get_double(path, 0);
+}
+
+int Config::get_int(const std::string& path, int def) {
+  const int v = has(path) ? convert<int>(path, "an integer") : def;
+  record(path, std::to_string(v));
+  return v;
+}
+
+bool Config::get_bool(const std::string& path, bool def) {
+  const bool v = has(path) ? convert<bool>(path, "true or false") : def;
+  record(path, v ? "true" : "false");
+  return v;
+}
+
+std::string Config::get_string(const std::string& path, const std::string& def) {
+  const std::string v = has(path) ? convert<std::string>(path, "a string") : def;
+  record(path, "\"" + v + "\"");
+  return v;
+}
+
+Vec3 Config::require_vec(const std::string& path, int dim) {
+  const YAML::Node n = lookup(path);
+  if (!n.IsDefined() || n.IsNull()) fail(path, "missing required key");
+  if (!n.IsSequence() || static_cast<int>(n.size()) != dim)
+    fail(path, "expected a list of " + std::to_string(dim) + " numbers");
+  Vec3 v = Vec3::Zero();
+  std::string s = "[";
+  for (int d = 0; d < dim; ++d) {
+    try {
+      v[d] = n[d].as<double>();
+    } catch (const YAML::Exception&) {
+      fail(path, "expected numbers, got '" + n[d].as<std::string>("?") + "'");
+    }
+    s += (d ? ", " : "") + num(v[d]);
+  }
+  record(path, s + "]");
+  return v;
+}
+
+Vec3 Config::get_vec(const std::string& path, int dim, const Vec3& def) {
+  if (has(path)) return require_vec(path, dim);
+  std::string s = "[";
+  for (int d = 0; d < dim; ++d) s += (d ? ", " : "") + num(def[d]);
+  record(path, s + "]");
+  return def;
+}
+
+std::size_t Config::count(const std::string& path) {
+  const YAML::Node n = lookup(path);
+  if (!n.IsDefined() || n.IsNull()) return 0;
+  if (!n.IsSequence()) fail(path, "expected a list");
+  used_.insert(path);
+  return n.size();
+}
+
+std::vector<std::pair<std::string, std::string>> Config::get_map(const std::string& path) {
+  std::vector<std::pair<std::string, std::string>> out;
+  const YAML::Node n = lookup(path);
+  if (!n.IsDefined() || n.IsNull()) return out;
+  if (!n.IsMap()) fail(path, "expected a map of key: value");
+  for (const auto& kv : n) {
+    const std::string key = kv.first.as<std::string>();
+    const std::string sub = join(path, key);
+    if (!kv.second.IsScalar() && !kv.second.IsNull()) fail(sub, "expected a single value");
+    const std::string value = kv.second.IsNull() ? "" : kv.second.as<std::string>();
+    out.emplace_back(key, value);
+    record(sub, value.empty() ? "\"\"" : value);
+  }
+  used_.insert(path);
+  return out;
+}
+
+void Config::walk_unknown(const YAML::Node& n, const std::string& path) const {
+  if (!path.empty() && used_.count(path) && (n.IsScalar() || n.IsNull())) return;
+  if (n.IsMap()) {
+    for (const auto& kv : n) walk_unknown(kv.second, join(path, kv.first.as<std::string>()));
+  } else if (n.IsSequence()) {
+    if (used_.count(path) && n.size() > 0 && !n[0].IsMap()) return;  // a vector value
+    if (!used_.count(path)) fail(path, "unknown key (not a parameter of mrmps; see docs/case-reference.md)");
+    for (std::size_t i = 0; i < n.size(); ++i) walk_unknown(n[i], join(path, std::to_string(i)));
+  } else if (!used_.count(path)) {
+    fail(path, "unknown key (not a parameter of mrmps; see docs/case-reference.md)");
+  }
+}
+
+void Config::check_unknown() const { walk_unknown(root_, ""); }
+
+std::string Config::resolved_yaml() const {
+  // Emit "a.b.c: value" entries as nested YAML; list entries keep their index as a key.
+  YAML::Emitter out;
+  YAML::Node tree(YAML::NodeType::Map);
+  for (const auto& [path, value] : resolved_) {
+    const auto parts = split_path(path);
+    YAML::Node cur;
+    cur.reset(tree);
+    for (std::size_t k = 0; k + 1 < parts.size(); ++k) {
+      if (!cur[parts[k]].IsMap()) cur[parts[k]] = YAML::Node(YAML::NodeType::Map);
+      YAML::Node next;
+      next.reset(cur[parts[k]]);
+      cur.reset(next);
+    }
+    cur[parts.back()] = YAML::Load(value);
+  }
+  out << tree;
+  return std::string("# resolved parameters (case file + overrides + defaults)\n") + out.c_str() + "\n";
+}
+
+// ---------------------------------------------------------------------------------------
+
+namespace {
+
+Box read_box(Config& c, const std::string& path, int dim) {
+  Box b;
+  b.min = c.require_vec(path + ".min", dim);
+  b.max = c.require_vec(path + ".max", dim);
+  for (int d = 0; d < dim; ++d)
+    if (!(b.max[d] > b.min[d])) c.fail(path + ".max", "every component of max must exceed min");
+  return b;
+}
+
+void require_positive(Config& c, const std::string& path, double v) {
+  if (!(v > 0)) c.fail(path, "must be positive, got " + num(v));
+}
+
+}  // namespace
+
+CaseParams read_case(const std::string& file, const std::vector<std::string>& overrides) {
+  Config c(file, overrides);
+  CaseParams p;
+  p.case_file = file;
+  p.name = std::filesystem::path(file).stem().string();
+  p.case_text = c.text();
+
+  p.dim = c.get_int("dimension", 2);
+  if (p.dim != 2 && p.dim != 3) c.fail("dimension", "must be 2 or 3");
+  const int D = p.dim;
+
+  p.rho = c.get_double("fluid.density", 1000.0);
+  require_positive(c, "fluid.density", p.rho);
+  p.nu = c.get_double("fluid.viscosity", 1.0e-6);
+  if (p.nu < 0) c.fail("fluid.viscosity", "must not be negative");
+  Vec3 gdef = Vec3::Zero();
+  gdef[D - 1] = -9.81;
+  p.gravity = c.get_vec("fluid.gravity", D, gdef);
+
+  p.spacing = c.require_double("particles.spacing");
+  require_positive(c, "particles.spacing", p.spacing);
+  p.re_factor = c.get_double("kernel.re", 2.1);
+  p.re_lap_factor = c.get_double("kernel.re_lap", D == 2 ? 4.0 : 3.1);
+  require_positive(c, "kernel.re", p.re_factor - 1.0);
+  require_positive(c, "kernel.re_lap", p.re_lap_factor - 1.0);
+
+  p.tank = read_box(c, "geometry.tank", D);
+  p.wall_layers = c.get_int("geometry.tank.layers", 3);
+  if (p.wall_layers < 1) c.fail("geometry.tank.layers", "must be at least 1");
+  const std::size_t nf = c.count("geometry.fluid");
+  if (nf == 0) c.fail("geometry.fluid", "missing required key: a list of fluid boxes {min, max}");
+  for (std::size_t i = 0; i < nf; ++i) {
+    const std::string path = "geometry.fluid." + std::to_string(i);
+    Box b = read_box(c, path, D);
+    const double tol = 1e-9 * p.spacing;
+    for (int d = 0; d < D; ++d)
+      if (b.min[d] < p.tank.min[d] - tol || b.max[d] > p.tank.max[d] + tol)
+        c.fail(path, "fluid box lies outside the tank (tank " + num(p.tank.min[d]) + " .. " +
+                         num(p.tank.max[d]) + " along axis " + std::to_string(d) + ")");
+    p.fluid.push_back(b);
+  }
+  const std::size_t no = c.count("geometry.obstacles");
+  for (std::size_t i = 0; i < no; ++i)
+    p.obstacles.push_back(read_box(c, "geometry.obstacles." + std::to_string(i), D));
+
+  p.gamma = c.get_double("ppe.gamma", 0.01);
+  if (p.gamma < 0 || p.gamma > 1) c.fail("ppe.gamma", "must lie in [0, 1]");
+  p.clamp_negative = c.get_bool("ppe.clamp_negative", true);
+
+  p.surface_pnd_low = c.get_double("free_surface.pnd_low", 0.80);
+  p.surface_pnd_high = c.get_double("free_surface.pnd_high", 0.97);
+  p.surface_alpha = c.get_double("free_surface.alpha", 0.9);
+
+  p.initial_hydrostatic = c.get_bool("initial.hydrostatic", true);
+  p.t_end = c.require_double("time.end");
+  require_positive(c, "time.end", p.t_end);
+  p.dt_fixed = c.get_double("time.dt", 0.0);
+  if (p.dt_fixed < 0) c.fail("time.dt", "must be positive (or 0 for the adaptive step)");
+  p.courant = c.get_double("time.courant", 0.2);
+  require_positive(c, "time.courant", p.courant);
+  p.pressure_courant = c.get_double("time.pressure_courant", 0.2);
+  require_positive(c, "time.pressure_courant", p.pressure_courant);
+  p.dt_max = c.get_double("time.dt_max", 0.0);
+  if (p.dt_max < 0) c.fail("time.dt_max", "must not be negative");
+  p.viscous_factor = c.get_double("time.viscous_factor", 0.125);
+  require_positive(c, "time.viscous_factor", p.viscous_factor);
+  p.max_steps = c.get_int("time.max_steps", -1);
+
+  p.out_dir = c.get_string("output.dir", "runs/" + p.name);
+  if (p.out_dir.empty()) c.fail("output.dir", "must not be empty");
+  p.out_interval = c.get_double("output.interval", p.t_end / 20);
+  if (p.out_interval < 0) c.fail("output.interval", "must not be negative");
+  p.out_every_steps = c.get_int("output.every_steps", 0);
+  p.progress_seconds = c.get_double("output.progress_seconds", 5.0);
+
+  p.petsc = c.get_map("petsc");
+  c.check_unknown();
+  p.resolved_yaml = c.resolved_yaml();
+  return p;
+}
+
+}  // namespace mrmps

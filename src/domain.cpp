@@ -1,0 +1,315 @@
+/// @file domain.cpp
+/// METIS partition of background cells, migration, halo (ghost) construction and exchange.
+#include "mrmps/domain.hpp"
+
+#include <metis.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <sstream>
+
+namespace mrmps {
+
+long CellGrid::cell_of(const Vec3& x) const {
+  std::array<long, 3> a{0, 0, 0};
+  for (int d = 0; d < dim; ++d) {
+    const double s = (x[d] - origin[d]) / h;
+    if (!(s >= 0) || s >= double(n[d])) return -1;  // also rejects NaN
+    a[d] = static_cast<long>(s);
+  }
+  return index(a);
+}
+
+void CellGrid::stencil(long c, std::vector<long>& out) const {
+  out.clear();
+  const auto a = coords(c);
+  const int kz = dim == 3 ? 1 : 0;
+  for (long k = -kz; k <= kz; ++k)
+    for (long j = -1; j <= 1; ++j)
+      for (long i = -1; i <= 1; ++i) {
+        const std::array<long, 3> b{a[0] + i, a[1] + j, a[2] + k};
+        if (b[0] < 0 || b[1] < 0 || b[2] < 0 || b[0] >= n[0] || b[1] >= n[1] || b[2] >= n[2]) continue;
+        out.push_back(index(b));
+      }
+}
+
+void collective_error(MPI_Comm comm, const std::string& local_error) {
+  int rank, size;
+  MPI_Comm_rank(comm, &rank);
+  MPI_Comm_size(comm, &size);
+  int mine = local_error.empty() ? size : rank, first = size;
+  MPI_Allreduce(&mine, &first, 1, MPI_INT, MPI_MIN, comm);
+  if (first == size) return;
+  int len = static_cast<int>(local_error.size());
+  MPI_Bcast(&len, 1, MPI_INT, first, comm);
+  std::string msg = rank == first ? local_error : std::string(len, ' ');
+  MPI_Bcast(msg.data(), len, MPI_CHAR, first, comm);
+  throw RunError(msg);
+}
+
+Domain::Domain(MPI_Comm comm, const CellGrid& grid) : comm_(comm), grid_(grid) {
+  MPI_Comm_rank(comm_, &rank_);
+  MPI_Comm_size(comm_, &size_);
+  cell_owner_.assign(grid_.count(), 0);
+}
+
+void Domain::partition(const std::vector<long>& counts) {
+  const long nc = grid_.count();
+  if (size_ > 1) {
+    std::vector<int> part(nc, 0);
+    if (rank_ == 0) {
+      // Cell graph in CSR form, face neighbours only.
+      std::vector<idx_t> xadj(nc + 1, 0), adjncy, vwgt(nc);
+      adjncy.reserve(nc * 2 * grid_.dim);
+      for (long c = 0; c < nc; ++c) {
+        const auto a = grid_.coords(c);
+        for (int d = 0; d < grid_.dim; ++d)
+          for (int s : {-1, 1}) {
+            auto b = a;
+            b[d] += s;
+            if (b[d] < 0 || b[d] >= grid_.n[d]) continue;
+            adjncy.push_back(static_cast<idx_t>(grid_.index(b)));
+          }
+        xadj[c + 1] = static_cast<idx_t>(adjncy.size());
+        vwgt[c] = static_cast<idx_t>(counts[c]);  // particle work of the cell
+      }
+      idx_t nvtxs = static_cast<idx_t>(nc), ncon = 1, nparts = size_, objval = 0;
+      idx_t options[METIS_NOPTIONS];
+      METIS_SetDefaultOptions(options);
+      options[METIS_OPTION_SEED] = 1;  // deterministic partitions
+      options[METIS_OPTION_CONTIG] = 1;
+      std::vector<idx_t> p(nc, 0);
+      int status = METIS_PartGraphKway(&nvtxs, &ncon, xadj.data(), adjncy.data(), vwgt.data(),
+                                       nullptr, nullptr, &nparts, nullptr, nullptr, options,
+                                       &objval, p.data());
+      if (status != METIS_OK) {
+        // Contiguity can fail on disconnected weights; retry without it.
+        options[METIS_OPTION_CONTIG] = 0;
+        status = METIS_PartGraphKway(&nvtxs, &ncon, xadj.data(), adjncy.data(), vwgt.data(),
+                                     nullptr, nullptr, &nparts, nullptr, nullptr, options,
+                                     &objval, p.data());
+      }
+      if (status != METIS_OK) part.assign(nc, -1);
+      else
+        for (long c = 0; c < nc; ++c) part[c] = static_cast<int>(p[c]);
+    }
+    MPI_Bcast(part.data(), static_cast<int>(nc), MPI_INT, 0, comm_);
+    if (part[0] < 0) throw RunError("METIS_PartGraphKway failed to partition the cell graph");
+    cell_owner_ = std::move(part);
+  } else {
+    cell_owner_.assign(nc, 0);
+  }
+  build_neighbor_sets();
+}
+
+void Domain::build_neighbor_sets() {
+  const long nc = grid_.count();
+  std::vector<char> is_neighbor(size_, 0);
+  std::vector<long> st;
+  for (long c = 0; c < nc; ++c) {
+    if (cell_owner_[c] != rank_) continue;
+    grid_.stencil(c, st);
+    for (long s : st)
+      if (cell_owner_[s] != rank_) is_neighbor[cell_owner_[s]] = 1;
+  }
+  neighbor_ranks_.clear();
+  std::vector<int> slot_of(size_, -1);
+  for (int r = 0; r < size_; ++r)
+    if (is_neighbor[r]) {
+      slot_of[r] = static_cast<int>(neighbor_ranks_.size());
+      neighbor_ranks_.push_back(r);
+    }
+  cell_send_slots_.assign(nc, {});
+  for (long c = 0; c < nc; ++c) {
+    if (cell_owner_[c] != rank_) continue;
+    grid_.stencil(c, st);
+    auto& slots = cell_send_slots_[c];
+    for (long s : st) {
+      const int o = cell_owner_[s];
+      if (o == rank_) continue;
+      if (std::find(slots.begin(), slots.end(), slot_of[o]) == slots.end()) slots.push_back(slot_of[o]);
+    }
+    std::sort(slots.begin(), slots.end());
+  }
+}
+
+Particles Domain::select_owned(const Particles& all) const {
+  Particles P;
+  for (std::size_t i = 0; i < all.size_all(); ++i) {
+    const long c = grid_.cell_of(all.position[i]);
+    if (c < 0) throw RunError("initial particle id " + std::to_string(all.id[i]) + " lies outside the cell grid");
+    if (cell_owner_[c] == rank_) push_record(P, pack_record(all, i));
+  }
+  P.n_owned = P.size_all();
+  return P;
+}
+
+namespace {
+
+/// Exchange variable-length buffers of records with the neighbour ranks.
+template <class T>
+std::vector<T> neighbor_exchange(MPI_Comm comm, const std::vector<int>& ranks,
+                                 const std::vector<std::vector<T>>& send, std::vector<int>* counts_out) {
+  const std::size_t nn = ranks.size();
+  std::vector<int> scount(nn), rcount(nn, 0);
+  std::vector<MPI_Request> req;
+  req.reserve(2 * nn);
+  for (std::size_t s = 0; s < nn; ++s) {
+    scount[s] = static_cast<int>(send[s].size());
+    req.emplace_back();
+    MPI_Irecv(&rcount[s], 1, MPI_INT, ranks[s], 71, comm, &req.back());
+    req.emplace_back();
+    MPI_Isend(&scount[s], 1, MPI_INT, ranks[s], 71, comm, &req.back());
+  }
+  MPI_Waitall(static_cast<int>(req.size()), req.data(), MPI_STATUSES_IGNORE);
+  req.clear();
+  std::size_t total = 0;
+  std::vector<std::size_t> offset(nn + 1, 0);
+  for (std::size_t s = 0; s < nn; ++s) offset[s + 1] = offset[s] + rcount[s];
+  total = offset[nn];
+  std::vector<T> recv(total);
+  for (std::size_t s = 0; s < nn; ++s) {
+    req.emplace_back();
+    MPI_Irecv(recv.data() + offset[s], static_cast<int>(rcount[s] * sizeof(T)), MPI_BYTE, ranks[s], 72,
+              comm, &req.back());
+    req.emplace_back();
+    MPI_Isend(send[s].data(), static_cast<int>(send[s].size() * sizeof(T)), MPI_BYTE, ranks[s], 72, comm,
+              &req.back());
+  }
+  MPI_Waitall(static_cast<int>(req.size()), req.data(), MPI_STATUSES_IGNORE);
+  if (counts_out) *counts_out = rcount;
+  return recv;
+}
+
+}  // namespace
+
+void Domain::migrate(Particles& P, long step) {
+  P.drop_ghosts();
+  const std::size_t nn = neighbor_ranks_.size();
+  // First pass: destination slot of every owned particle (-1 stays here), and errors.
+  std::vector<int> dest(P.n_owned, -1);
+  std::string error;
+  for (std::size_t i = 0; i < P.n_owned && error.empty(); ++i) {
+    const long c = grid_.cell_of(P.position[i]);
+    std::ostringstream s;
+    if (c < 0) {
+      s << "step " << step << ": particle id " << P.id[i] << " (kind " << P.kind[i] << ") left the domain at ("
+        << P.position[i].transpose() << ")";
+      error = s.str();
+      break;
+    }
+    const int o = cell_owner_[c];
+    if (o == rank_) continue;
+    const auto it = std::lower_bound(neighbor_ranks_.begin(), neighbor_ranks_.end(), o);
+    if (it == neighbor_ranks_.end() || *it != o) {
+      s << "step " << step << ": particle id " << P.id[i] << " moved more than one cell in a step (to rank "
+        << o << "); the time step is too large";
+      error = s.str();
+      break;
+    }
+    dest[i] = static_cast<int>(it - neighbor_ranks_.begin());
+  }
+  collective_error(comm_, error);  // nothing has changed when this throws
+  // Second pass: pack leavers, compact the rest in place.
+  std::vector<std::vector<ParticleRecord>> send(nn);
+  std::size_t w = 0;
+  for (std::size_t i = 0; i < P.n_owned; ++i) {
+    if (dest[i] >= 0) {
+      send[dest[i]].push_back(pack_record(P, i));
+      continue;
+    }
+    if (w != i) {
+      P.position[w] = P.position[i];
+      P.velocity[w] = P.velocity[i];
+      P.pressure[w] = P.pressure[i];
+      P.kind[w] = P.kind[i];
+      P.size[w] = P.size[i];
+      P.id[w] = P.id[i];
+    }
+    ++w;
+  }
+  P.resize(w);
+  P.n_owned = w;
+  if (size_ == 1) return;
+  const auto recv = neighbor_exchange(comm_, neighbor_ranks_, send, nullptr);
+  for (const auto& r : recv) push_record(P, r);
+  P.n_owned = P.size_all();
+}
+
+void Domain::sort_by_cell(Particles& P) const {
+  const std::size_t n = P.n_owned;
+  const long nc = grid_.count();
+  std::vector<long> cell(n);
+  std::vector<std::size_t> start(nc + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    cell[i] = grid_.cell_of(P.position[i]);
+    ++start[cell[i] + 1];
+  }
+  for (long c = 0; c < nc; ++c) start[c + 1] += start[c];
+  std::vector<std::size_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[start[cell[i]]++] = i;
+  auto permute = [&](auto& v) {
+    auto copy = v;
+    for (std::size_t k = 0; k < n; ++k) v[k] = copy[order[k]];
+  };
+  permute(P.position);
+  permute(P.velocity);
+  permute(P.pressure);
+  permute(P.kind);
+  permute(P.size);
+  permute(P.id);
+}
+
+void Domain::build_halo(Particles& P) {
+  P.drop_ghosts();
+  const std::size_t nn = neighbor_ranks_.size();
+  send_index_.assign(nn, {});
+  std::vector<std::vector<ParticleRecord>> send(nn);
+  for (std::size_t i = 0; i < P.n_owned; ++i) {
+    const long c = grid_.cell_of(P.position[i]);
+    for (int slot : cell_send_slots_[c]) {
+      send_index_[slot].push_back(static_cast<int32_t>(i));
+      send[slot].push_back(pack_record(P, i));
+    }
+  }
+  ghost_begin_ = P.n_owned;
+  if (nn == 0) {
+    recv_count_.clear();
+    return;
+  }
+  const auto recv = neighbor_exchange(comm_, neighbor_ranks_, send, &recv_count_);
+  for (const auto& r : recv) push_record(P, r);
+}
+
+std::size_t Domain::halo_sent() const {
+  std::size_t s = 0;
+  for (const auto& v : send_index_) s += v.size();
+  return s;
+}
+
+void Domain::exchange_bytes(char* data, std::size_t elem) const {
+  const std::size_t nn = neighbor_ranks_.size();
+  if (nn == 0) return;
+  std::vector<std::vector<char>> sbuf(nn);
+  std::vector<MPI_Request> req;
+  req.reserve(2 * nn);
+  std::size_t offset = ghost_begin_;
+  for (std::size_t s = 0; s < nn; ++s) {
+    req.emplace_back();
+    MPI_Irecv(data + offset * elem, static_cast<int>(recv_count_[s] * elem), MPI_BYTE, neighbor_ranks_[s], 73,
+              comm_, &req.back());
+    offset += recv_count_[s];
+  }
+  for (std::size_t s = 0; s < nn; ++s) {
+    sbuf[s].resize(send_index_[s].size() * elem);
+    for (std::size_t k = 0; k < send_index_[s].size(); ++k)
+      std::copy(data + send_index_[s][k] * elem, data + (send_index_[s][k] + 1) * elem, sbuf[s].data() + k * elem);
+    req.emplace_back();
+    MPI_Isend(sbuf[s].data(), static_cast<int>(sbuf[s].size()), MPI_BYTE, neighbor_ranks_[s], 73, comm_,
+              &req.back());
+  }
+  MPI_Waitall(static_cast<int>(req.size()), req.data(), MPI_STATUSES_IGNORE);
+}
+
+}  // namespace mrmps

@@ -1,0 +1,34 @@
+/// @file free_surface.cpp
+/// Free-surface detection (Zhang & Wan 2012), Eqs 14-15.
+#include "mrmps/free_surface.hpp"
+
+namespace mrmps {
+
+Vec3 surface_vector(const MpsModel& m, const Particles& P, const NeighborList& nl, std::size_t i) {
+  Vec3 F = Vec3::Zero();
+  for_each_neighbor(m, P, nl, i, m.re_factor, [&](int32_t, const Pair& q, double W, double A) {
+    F -= q.r / q.dist * W * A;  // (r_i - r_j) / |r_i - r_j| W, Eq 14
+  });
+  return m.dim / m.at_re.n0 * F;
+}
+
+std::size_t detect_free_surface(const MpsModel& m, const SurfaceRule& rule, Particles& P,
+                                const NeighborList& nl) {
+  const double n0 = m.at_re.n0, F0 = m.at_re.surface_F0;
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < P.n_owned; ++i) {
+    uint8_t surface = 0;
+    if (P.kind[i] != kDummy) {
+      const double n = P.number_density[i];
+      if (n < rule.pnd_low * n0)
+        surface = 1;
+      else if (n < rule.pnd_high * n0)
+        surface = surface_vector(m, P, nl, i).norm() > rule.alpha * F0;  // Eq 15
+    }
+    P.free_surface[i] = surface;
+    count += surface;
+  }
+  return count;
+}
+
+}  // namespace mrmps

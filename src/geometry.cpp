@@ -1,0 +1,101 @@
+/// @file geometry.cpp
+/// Lattice generation of tank walls (1 wall + dummy layers), obstacles and fluid.
+#include "mrmps/geometry.hpp"
+
+#include <array>
+#include <cmath>
+
+namespace mrmps {
+namespace {
+
+struct Lattice {
+  const CaseParams& p;
+  std::array<long, 3> n{1, 1, 1};  ///< interior points per axis
+
+  Vec3 position(const std::array<long, 3>& i) const {
+    Vec3 x = Vec3::Zero();
+    for (int d = 0; d < p.dim; ++d) x[d] = p.tank.min[d] + (i[d] + 0.5) * p.spacing;
+    return x;
+  }
+  bool in_obstacle(const Vec3& x) const {
+    for (const auto& b : p.obstacles)
+      if (b.contains(x)) return true;
+    return false;
+  }
+  /// Open: the fluid domain (inside the tank, outside obstacles) and the air above the tank.
+  bool open(const std::array<long, 3>& i) const {
+    for (int d = 0; d < p.dim; ++d) {
+      if (i[d] < 0) return false;
+      if (d != p.vertical() && i[d] >= n[d]) return false;
+    }
+    return !in_obstacle(position(i));
+  }
+  /// Chebyshev distance in lattice steps to the nearest open point (0 when open).
+  int layer(const std::array<long, 3>& i) const {
+    if (open(i)) return 0;
+    const int L = p.wall_layers;
+    int best = L + 1;
+    std::array<long, 3> j{0, 0, 0};
+    const int kz = p.dim == 3 ? L : 0;
+    for (long a = -L; a <= L; ++a)
+      for (long b = -L; b <= L; ++b)
+        for (long c = -kz; c <= kz; ++c) {
+          const int dist = static_cast<int>(std::max({std::labs(a), std::labs(b), std::labs(c)}));
+          if (dist >= best) continue;
+          j = {i[0] + a, i[1] + b, i[2] + c};
+          if (open(j)) best = dist;
+        }
+    return best;
+  }
+};
+
+template <class F>
+void for_each_point(const std::array<long, 3>& lo, const std::array<long, 3>& hi, F f) {
+  for (long i = lo[0]; i <= hi[0]; ++i)
+    for (long j = lo[1]; j <= hi[1]; ++j)
+      for (long k = lo[2]; k <= hi[2]; ++k) f(std::array<long, 3>{i, j, k});
+}
+
+}  // namespace
+
+Particles generate_particles(const CaseParams& p) {
+  Lattice lat{p};
+  for (int d = 0; d < p.dim; ++d) {
+    const double cells = (p.tank.max[d] - p.tank.min[d]) / p.spacing;
+    lat.n[d] = std::lround(cells);
+    if (std::abs(cells - lat.n[d]) > 1e-6 || lat.n[d] < 1)
+      throw CaseError("case file '" + p.case_file + "': key 'geometry.tank': the tank size " +
+                      std::to_string(p.tank.max[d] - p.tank.min[d]) + " along axis " +
+                      std::to_string(d) + " is not a multiple of particles.spacing");
+  }
+  const long L = p.wall_layers;
+  std::array<long, 3> lo{0, 0, 0}, hi{0, 0, 0};
+  for (int d = 0; d < p.dim; ++d) {
+    lo[d] = -L;
+    hi[d] = d == p.vertical() ? lat.n[d] - 1 : lat.n[d] + L - 1;
+  }
+  // Obstacles may reach above the tank interior only up to its top; their points are
+  // inside the generated range because obstacles lie inside the tank.
+  Particles P;
+  const Vec3 zero = Vec3::Zero();
+  int64_t next_id = 0;
+  for_each_point(lo, hi, [&](const std::array<long, 3>& i) {
+    const int layer = lat.layer(i);
+    if (layer == 0 || layer > L) return;
+    P.push_back(lat.position(i), zero, 0.0, layer == 1 ? kWall : kDummy, p.spacing, next_id++);
+  });
+  for_each_point({0, 0, 0}, {lat.n[0] - 1, lat.n[1] - 1, p.dim == 3 ? lat.n[2] - 1 : 0},
+                 [&](const std::array<long, 3>& i) {
+                   if (!lat.open(i)) return;
+                   const Vec3 x = lat.position(i);
+                   for (const auto& b : p.fluid)
+                     if (b.contains(x)) {
+                       P.push_back(x, zero, 0.0, kFluid, p.spacing, next_id++);
+                       return;
+                     }
+                 });
+  P.n_owned = P.size_all();
+  return P;
+}
+
+}  // namespace mrmps

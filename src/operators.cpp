@@ -1,0 +1,119 @@
+/// @file operators.cpp
+/// Particle interaction models, Eqs 4-8 and 16-20.
+#include "mrmps/operators.hpp"
+
+#include <algorithm>
+
+#include <algorithm>
+
+namespace mrmps {
+
+MpsModel MpsModel::from_case(const CaseParams& p) {
+  MpsModel m;
+  m.dim = p.dim;
+  m.rho = p.rho;
+  m.nu = p.nu;
+  m.gravity = p.gravity;
+  m.re_factor = p.re_factor;
+  m.re_lap_factor = p.re_lap_factor;
+  m.at_re = lattice_constants(p.dim, p.re_factor);
+  m.at_lap = lattice_constants(p.dim, p.re_lap_factor);
+  return m;
+}
+
+void number_density(const MpsModel& m, const Particles& P, const NeighborList& nl,
+                    std::vector<double>& n) {
+  n.resize(P.size_all());
+  for (std::size_t i = 0; i < P.n_owned; ++i) {
+    double s = 0;
+    for_each_neighbor(m, P, nl, i, m.re_factor, [&](int32_t, const Pair&, double W, double A) { s += W * A; });
+    n[i] = s;  // Eq 4 (Eq 19 factor for interface pairs)
+  }
+}
+
+void laplacian_vector(const MpsModel& m, const Particles& P, const NeighborList& nl,
+                      const std::vector<Vec3>& v, std::vector<Vec3>& out) {
+  out.resize(P.size_all());
+  for (std::size_t i = 0; i < P.n_owned; ++i) {
+    Vec3 s = Vec3::Zero();
+    const double Li = P.size[i];
+    for_each_neighbor(m, P, nl, i, m.re_lap_factor, [&](int32_t j, const Pair&, double W, double) {
+      s += laplacian_coefficient(m, Li, P.size[j], W) * (v[j] - v[i]);
+    });
+    out[i] = s;  // Eq 7 / Eq 20
+  }
+}
+
+void laplacian_scalar(const MpsModel& m, const Particles& P, const NeighborList& nl,
+                      const std::vector<double>& phi, std::vector<double>& out) {
+  out.resize(P.size_all());
+  for (std::size_t i = 0; i < P.n_owned; ++i) {
+    double s = 0;
+    const double Li = P.size[i];
+    for_each_neighbor(m, P, nl, i, m.re_lap_factor, [&](int32_t j, const Pair&, double W, double) {
+      s += laplacian_coefficient(m, Li, P.size[j], W) * (phi[j] - phi[i]);
+    });
+    out[i] = s;  // Eq 7 / Eq 20
+  }
+}
+
+void divergence(const MpsModel& m, const Particles& P, const NeighborList& nl,
+                const std::vector<Vec3>& v, std::vector<double>& out) {
+  out.resize(P.size_all());
+  const double c = m.dim / m.at_re.n0;
+  for (std::size_t i = 0; i < P.n_owned; ++i) {
+    double s = 0;
+    for_each_neighbor(m, P, nl, i, m.re_factor, [&](int32_t j, const Pair& q, double W, double A) {
+      s += (v[j] - v[i]).dot(q.r) / (q.dist * q.dist) * W * A;
+    });
+    out[i] = c * s;  // Eq 6
+  }
+}
+
+void pressure_gradient(const MpsModel& m, const Particles& P, const NeighborList& nl,
+                       const std::vector<double>& p, std::vector<Vec3>& out) {
+  out.resize(P.size_all());
+  const double c = m.dim / m.at_re.n0;
+  for (std::size_t i = 0; i < P.n_owned; ++i) {
+    Vec3 s = Vec3::Zero();
+    for_each_neighbor(m, P, nl, i, m.re_factor, [&](int32_t j, const Pair& q, double W, double A) {
+      s += (p[j] + p[i]) / (q.dist * q.dist) * W * A * q.r;
+    });
+    out[i] = c * s;  // Eq 18 (Eq 5 when A = 1)
+  }
+}
+
+void difference_gradient(const MpsModel& m, const Particles& P, const NeighborList& nl,
+                         const std::vector<double>& phi, std::vector<Vec3>& out) {
+  out.resize(P.size_all());
+  const double c = m.dim / m.at_re.n0;
+  for (std::size_t i = 0; i < P.n_owned; ++i) {
+    Vec3 s = Vec3::Zero();
+    for_each_neighbor(m, P, nl, i, m.re_factor, [&](int32_t j, const Pair& q, double W, double A) {
+      s += (phi[j] - phi[i]) / (q.dist * q.dist) * W * A * q.r;
+    });
+    out[i] = c * s;
+  }
+}
+
+}  // namespace mrmps
+
+namespace mrmps {
+
+void extrapolate_solid_pressure(const MpsModel& m, Particles& P, const NeighborList& nl) {
+  for (std::size_t i = 0; i < P.n_owned; ++i) {
+    if (P.kind[i] != kWall && P.kind[i] != kDummy) continue;
+    double sw = 0, sp = 0;
+    for (const int32_t* it = nl.begin(i); it != nl.end(i); ++it) {
+      const int32_t j = *it;
+      if (P.kind[j] != kFluid) continue;
+      const Vec3 r = P.position[j] - P.position[i];
+      const double w = kernel_weight(r.norm(), pair_radius(m.re_lap(P.size[i]), m.re_lap(P.size[j])));
+      sw += w;
+      sp += w * (P.pressure[j] - m.rho * m.gravity.dot(r));  // P_j + rho g.(r_i - r_j)
+    }
+    P.pressure[i] = sw > 0 ? std::max(0.0, sp / sw) : 0.0;
+  }
+}
+
+}  // namespace mrmps

@@ -1,0 +1,199 @@
+/// @file ppe.cpp
+/// Pressure Poisson equation, Eq 9, in the symmetric mass-scaled form of the method notes.
+#include "mrmps/ppe.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace mrmps {
+namespace {
+
+void check(PetscErrorCode ierr, const char* what) {
+  if (ierr) throw RunError(std::string("PETSc error in ") + what + " (code " + std::to_string(ierr) + ")");
+}
+
+/// Row scaling m_i / m_ref = (L_i / L_ref)^D: makes -m <lap> symmetric (method notes 3).
+inline double row_scale(const MpsModel& m, double L) { return m.mass(L) / m.rho; }
+
+}  // namespace
+
+PressureSolver::PressureSolver(MPI_Comm comm) : comm_(comm) {
+  check(KSPCreate(comm_, &ksp_), "KSPCreate");
+  check(KSPSetOptionsPrefix(ksp_, "pressure_"), "KSPSetOptionsPrefix");
+  check(KSPSetType(ksp_, KSPCG), "KSPSetType");
+  PC pc;
+  check(KSPGetPC(ksp_, &pc), "KSPGetPC");
+  check(PCSetType(pc, PCHYPRE), "PCSetType");
+  check(PCHYPRESetType(pc, "boomeramg"), "PCHYPRESetType");
+  check(KSPSetTolerances(ksp_, 1e-8, 1e-50, 1e5, 1000), "KSPSetTolerances");
+  check(KSPSetInitialGuessNonzero(ksp_, PETSC_TRUE), "KSPSetInitialGuessNonzero");
+  check(KSPSetFromOptions(ksp_), "KSPSetFromOptions");  // last: every default overridable
+}
+
+PressureSolver::~PressureSolver() {
+  if (A_) MatDestroy(&A_);
+  if (x_) VecDestroy(&x_);
+  if (b_) VecDestroy(&b_);
+  if (ksp_) KSPDestroy(&ksp_);
+}
+
+std::vector<std::string> PressureSolver::check_options() {
+  // A 1-row-per-rank identity: KSPSetUp reads the options of the KSP and its PC.
+  Mat A;
+  Vec x, b;
+  PetscInt rank;
+  {
+    int r;
+    MPI_Comm_rank(comm_, &r);
+    rank = r;
+  }
+  check(MatCreateAIJ(comm_, 1, 1, PETSC_DETERMINE, PETSC_DETERMINE, 1, nullptr, 0, nullptr, &A), "MatCreateAIJ");
+  check(MatSetValue(A, rank, rank, 1.0, INSERT_VALUES), "MatSetValue");
+  check(MatAssemblyBegin(A, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
+  check(MatAssemblyEnd(A, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
+  check(MatCreateVecs(A, &x, &b), "MatCreateVecs");
+  check(VecSet(b, 1.0), "VecSet");
+  check(VecSet(x, 0.0), "VecSet");
+  check(KSPSetOperators(ksp_, A, A), "KSPSetOperators");
+  check(KSPSetFromOptions(ksp_), "KSPSetFromOptions");
+  check(KSPSetUp(ksp_), "KSPSetUp");
+  check(KSPSolve(ksp_, b, x), "KSPSolve");
+  MatDestroy(&A);
+  VecDestroy(&x);
+  VecDestroy(&b);
+  std::vector<std::string> unused;
+  PetscInt n;
+  char** names;
+  char** values;
+  check(PetscOptionsLeftGet(nullptr, &n, &names, &values), "PetscOptionsLeftGet");
+  for (PetscInt k = 0; k < n; ++k) {
+    const std::string name = names[k];
+    // Options that PETSc reads itself at finalisation or that only steer diagnostics.
+    static const char* later[] = {"log_view", "options_left", "malloc_dump", "malloc_debug", "log_summary",
+                                  "memory_view", "objects_dump", "history", "info", "log_trace",
+                                  "options_view", "options_monitor", "check_pointer_intensity"};
+    bool ok = false;
+    for (const char* l : later) ok = ok || name == l;
+    if (name.rfind("mrmps_", 0) == 0) ok = true;
+    if (!ok) unused.push_back("-" + name);
+  }
+  PetscOptionsLeftRestore(nullptr, &n, &names, &values);
+  return unused;
+}
+
+PetscInt PressureSolver::number_unknowns(Particles& P, const Domain& dom) {
+  row_particle_.clear();
+  for (std::size_t i = 0; i < P.n_owned; ++i)
+    if (is_unknown_kind(P.kind[i]) && !P.free_surface[i]) row_particle_.push_back(static_cast<int32_t>(i));
+  long long n = static_cast<long long>(row_particle_.size()), offset = 0, total = 0;
+  MPI_Exscan(&n, &offset, 1, MPI_LONG_LONG, MPI_SUM, comm_);
+  if (dom.rank() == 0) offset = 0;
+  MPI_Allreduce(&n, &total, 1, MPI_LONG_LONG, MPI_SUM, comm_);
+  row_begin_ = static_cast<PetscInt>(offset);
+  n_local_ = static_cast<PetscInt>(n);
+  n_global_ = static_cast<PetscInt>(total);
+  std::fill(P.ppe_row.begin(), P.ppe_row.end(), -1);
+  for (std::size_t k = 0; k < row_particle_.size(); ++k) P.ppe_row[row_particle_[k]] = row_begin_ + k;
+  dom.exchange(P.ppe_row);
+  return n_global_;
+}
+
+void PressureSolver::assemble(const MpsModel& m, const PpeSettings& s, const Particles& P,
+                              const NeighborList& nl, const std::vector<double>& div_v, double dt) {
+  if (A_) MatDestroy(&A_);
+  if (x_) VecDestroy(&x_);
+  if (b_) VecDestroy(&b_);
+  // Preallocation from the neighbour lists.
+  std::vector<PetscInt> d_nnz(n_local_, 1), o_nnz(n_local_, 0);
+  for (PetscInt k = 0; k < n_local_; ++k) {
+    const std::size_t i = row_particle_[k];
+    for_each_neighbor(m, P, nl, i, m.re_lap_factor, [&](int32_t j, const Pair&, double, double) {
+      if (P.ppe_row[j] < 0) return;
+      if (static_cast<std::size_t>(j) < P.n_owned) ++d_nnz[k];
+      else ++o_nnz[k];
+    });
+  }
+  check(MatCreate(comm_, &A_), "MatCreate");
+  check(MatSetSizes(A_, n_local_, n_local_, n_global_, n_global_), "MatSetSizes");
+  check(MatSetType(A_, MATMPIAIJ), "MatSetType");
+  check(MatMPIAIJSetPreallocation(A_, 0, d_nnz.data(), 0, o_nnz.data()), "MatMPIAIJSetPreallocation");
+  check(MatSetOption(A_, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_TRUE), "MatSetOption");
+  check(MatCreateVecs(A_, &x_, &b_), "MatCreateVecs");
+
+  const double n0 = m.at_re.n0;
+  std::vector<PetscInt> cols;
+  std::vector<PetscScalar> vals;
+  PetscScalar* b;
+  PetscScalar* x;
+  check(VecGetArray(b_, &b), "VecGetArray");
+  check(VecGetArray(x_, &x), "VecGetArray");
+  for (PetscInt k = 0; k < n_local_; ++k) {
+    const std::size_t i = row_particle_[k];
+    const double Li = P.size[i], scale = row_scale(m, Li);
+    cols.assign(1, row_begin_ + k);
+    vals.assign(1, 0.0);
+    double diag = 0, dirichlet = 0;
+    for_each_neighbor(m, P, nl, i, m.re_lap_factor, [&](int32_t j, const Pair&, double W, double) {
+      const double a = scale * laplacian_coefficient(m, Li, P.size[j], W);
+      diag += a;
+      if (P.ppe_row[j] >= 0) {
+        cols.push_back(P.ppe_row[j]);
+        vals.push_back(-a);
+      } else if (is_solid(P.kind[j])) {
+        dirichlet += a * P.pressure[j];  // known solid pressure; free surface adds 0
+      }
+    });
+    // An isolated unknown with no PPE neighbour: P = 0.
+    const bool isolated = !(diag > 0);
+    vals[0] = isolated ? 1.0 : diag;
+    // Eq 9 source: velocity divergence and PND deviation, times -m_i.
+    const double src = (1.0 - s.gamma) * m.rho / dt * div_v[i] -
+                       s.gamma * m.rho / (dt * dt) * (P.number_density[i] - n0) / n0;
+    b[k] = isolated ? 0.0 : -scale * src + dirichlet;
+    x[k] = P.pressure[i];
+    const PetscInt row = row_begin_ + k;
+    const PetscInt ncols = isolated ? 1 : static_cast<PetscInt>(cols.size());
+    check(MatSetValues(A_, 1, &row, ncols, cols.data(), vals.data(), INSERT_VALUES), "MatSetValues");
+  }
+  check(VecRestoreArray(b_, &b), "VecRestoreArray");
+  check(VecRestoreArray(x_, &x), "VecRestoreArray");
+  check(MatAssemblyBegin(A_, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
+  check(MatAssemblyEnd(A_, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
+}
+
+PpeStats PressureSolver::solve(const PpeSettings& s, Particles& P, long step) {
+  PpeStats st;
+  st.rows = n_global_;
+  for (std::size_t i = 0; i < P.n_owned; ++i)
+    if (P.ppe_row[i] < 0) P.pressure[i] = 0.0;
+  if (n_global_ == 0) {
+    st.reason = KSP_CONVERGED_RTOL;
+    return st;
+  }
+  // The number of unknowns changes from step to step: reset the KSP (keeps its type and
+  // options) before it takes the new operator.
+  check(KSPReset(ksp_), "KSPReset");
+  check(KSPSetOperators(ksp_, A_, A_), "KSPSetOperators");
+  check(KSPSolve(ksp_, b_, x_), "KSPSolve");
+  check(KSPGetConvergedReason(ksp_, &st.reason), "KSPGetConvergedReason");
+  check(KSPGetIterationNumber(ksp_, &st.iterations), "KSPGetIterationNumber");
+  check(KSPGetResidualNorm(ksp_, &st.residual), "KSPGetResidualNorm");
+  if (st.reason < 0) {
+    std::ostringstream msg;
+    msg << "step " << step << ": pressure solve failed: " << KSPConvergedReasons[st.reason] << " after "
+        << st.iterations << " iterations (residual norm " << st.residual
+        << "); try other -pressure_ksp_* / -pressure_pc_* options or a smaller time step";
+    throw RunError(msg.str());
+  }
+  const PetscScalar* x;
+  check(VecGetArrayRead(x_, &x), "VecGetArrayRead");
+  for (PetscInt k = 0; k < n_local_; ++k) {
+    double p = x[k];
+    if (s.clamp_negative && p < 0) p = 0;
+    P.pressure[row_particle_[k]] = p;
+  }
+  check(VecRestoreArrayRead(x_, &x), "VecRestoreArrayRead");
+  return st;
+}
+
+}  // namespace mrmps

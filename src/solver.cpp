@@ -1,0 +1,269 @@
+/// @file solver.cpp
+/// Time loop: one step reads top to bottom (see Simulation::advance).
+#include "mrmps/solver.hpp"
+
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <sstream>
+
+#include "mrmps/geometry.hpp"
+
+namespace mrmps {
+
+double peak_rss_kb() {
+  struct rusage u;
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_maxrss);
+}
+
+CellGrid case_cell_grid(const CaseParams& p) {
+  CellGrid g;
+  g.dim = p.dim;
+  g.h = p.re_lap_factor * p.spacing;  // largest pair radius (single resolution)
+  const double pad = (p.wall_layers + 1) * p.spacing;
+  for (int d = 0; d < p.dim; ++d) {
+    const double lo = p.tank.min[d] - pad;
+    double hi = p.tank.max[d] + pad;
+    if (d == p.vertical()) hi = p.tank.max[d] + (p.tank.max[d] - p.tank.min[d]);  // splash headroom
+    g.origin[d] = lo;
+    g.n[d] = std::max<long>(1, static_cast<long>(std::ceil((hi - lo) / g.h)));
+  }
+  return g;
+}
+
+Simulation::Simulation(MPI_Comm comm, const CaseParams& p, std::ostream& log)
+    : comm_(comm), p_(p), log_(log), model_(MpsModel::from_case(p)), ppe_(comm), series_(p.out_dir) {
+  MPI_Comm_rank(comm_, &rank_);
+  MPI_Comm_size(comm_, &nranks_);
+  baseline_rss_kb_ = peak_rss_kb();
+  surface_ = SurfaceRule{p.surface_pnd_low, p.surface_pnd_high, p.surface_alpha};
+  ppe_settings_ = PpeSettings{p.gamma, p.clamp_negative};
+  l_min_ = p.spacing;
+
+  timers_.enter(kOther);
+  const CellGrid grid = case_cell_grid(p);
+  Particles all = generate_particles(p);
+  std::vector<long> counts(grid.count(), 0);
+  for (std::size_t i = 0; i < all.size_all(); ++i) {
+    const long c = grid.cell_of(all.position[i]);
+    if (c < 0) throw RunError("particle id " + std::to_string(all.id[i]) + " lies outside the cell grid");
+    ++counts[c];
+  }
+  dom_ = std::make_unique<Domain>(comm_, grid);
+  dom_->partition(counts);
+  P_ = dom_->select_owned(all);
+  all = Particles();
+  timers_.enter(kHalo);
+  dom_->sort_by_cell(P_);
+  dom_->build_halo(P_);
+  timers_.enter(kOther);
+  refresh_neighbors();
+  number_density(model_, P_, nl_, P_.number_density);
+  if (p.initial_hydrostatic) initial_hydrostatic_pressure();
+  dt_ = next_dt();
+}
+
+void Simulation::initial_hydrostatic_pressure() {
+  // Fluid boxes start at rest with p = rho |g| (top of the box - height); solids extrapolate.
+  const int v = p_.vertical();
+  const double g = model_.gravity.norm();
+  for (std::size_t i = 0; i < P_.n_owned; ++i) {
+    if (P_.kind[i] != kFluid) continue;
+    for (const auto& b : p_.fluid)
+      if (b.contains(P_.position[i])) {
+        P_.pressure[i] = model_.rho * g * (b.max[v] - P_.position[i][v]);
+        break;
+      }
+  }
+  dom_->exchange(P_.pressure);
+  extrapolate_solid_pressure(model_, P_, nl_);
+  dom_->exchange(P_.pressure);
+}
+
+long long Simulation::global_count() const {
+  long long n = static_cast<long long>(P_.n_owned), total = 0;
+  MPI_Allreduce(&n, &total, 1, MPI_LONG_LONG, MPI_SUM, comm_);
+  return total;
+}
+
+void Simulation::refresh_neighbors() {
+  ScopedPhase s(timers_, kNeighborSearch);
+  build_neighbor_list(P_, dom_->grid(), model_.re_lap_factor, nl_);
+}
+
+double Simulation::next_dt() {
+  // Courant (C L_min / |v|max), viscous (0.125 L_min^2 / nu) and maximum step (section 5).
+  // Pressure stiffness: Eq 5 with P_i + P_j pushes neighbours apart with a force that grows
+  // with P; a particle oscillates at omega ~ sqrt(P/rho)/l0, so dt <= C_p l0 / sqrt(Pmax/rho)
+  // (docs/numerics.md: without it the hydrostatic tank goes unstable at dt > 0.4 l0/sqrt(P/rho)).
+  double local[2] = {0, 0}, global2[2] = {0, 0};
+  for (std::size_t i = 0; i < P_.n_owned; ++i) {
+    const double v = P_.velocity[i].norm();
+    local[0] = std::isfinite(v) ? std::max(local[0], v) : std::numeric_limits<double>::infinity();
+    if (P_.kind[i] == kFluid) local[1] = std::max(local[1], P_.pressure[i]);
+  }
+  MPI_Allreduce(local, global2, 2, MPI_DOUBLE, MPI_MAX, comm_);
+  const double global = global2[0], c_pressure = std::sqrt(std::max(0.0, global2[1]) / model_.rho);
+  if (!std::isfinite(global))
+    throw RunError("step " + std::to_string(step_) + ": velocity is not finite (NaN or Inf): the run blew up");
+  if (p_.dt_fixed > 0) return p_.dt_fixed;
+  const double g = model_.gravity.norm();
+  double dt = p_.dt_max > 0 ? p_.dt_max : (g > 0 ? p_.courant * std::sqrt(l_min_ / g) : 1e-3);
+  if (global > 0) dt = std::min(dt, p_.courant * l_min_ / global);
+  if (c_pressure > 0) dt = std::min(dt, p_.pressure_courant * l_min_ / c_pressure);
+  if (model_.nu > 0) dt = std::min(dt, p_.viscous_factor * l_min_ * l_min_ / model_.nu);
+  return dt;
+}
+
+void Simulation::advance() {
+  Particles& P = P_;
+  const double dt = dt_;
+  // 1. Neighbours at r^k, PND <n^k> (Eq 4), free surface (Eqs 14-15).
+  refresh_neighbors();
+  number_density(model_, P, nl_, P.number_density);
+  detect_free_surface(model_, surface_, P, nl_);
+
+  // 2. Prediction, Eqs 10-11: V* = V^k + dt (nu lap V^k + g), fluid only.
+  laplacian_vector(model_, P, nl_, P.velocity, work3_);
+  for (std::size_t i = 0; i < P.n_owned; ++i)
+    if (P.kind[i] == kFluid) P.velocity[i] += dt * (model_.nu * work3_[i] + model_.gravity);
+  {
+    ScopedPhase s(timers_, kHalo);
+    dom_->exchange(P.velocity);
+  }
+
+  // 3. PPE, Eq 9, with div V* (Eq 6). Solid particles enter the divergence with the velocity
+  // dt g of water held at rest: their hydrostatic support comes with their Dirichlet pressure.
+  work3_ = P.velocity;
+  for (std::size_t j = 0; j < P.size_all(); ++j)
+    if (is_solid(P.kind[j])) work3_[j] = dt * model_.gravity;
+  divergence(model_, P, nl_, work3_, work1_);
+  {
+    ScopedPhase s(timers_, kPpeAssembly);
+    ppe_.number_unknowns(P, *dom_);
+    ppe_.assemble(model_, ppe_settings_, P, nl_, work1_, dt);
+  }
+  {
+    ScopedPhase s(timers_, kPpeSolve);
+    ppe_stats_ = ppe_.solve(ppe_settings_, P, step_);
+  }
+  ppe_iterations_ += ppe_stats_.iterations;
+  {
+    ScopedPhase s(timers_, kHalo);
+    dom_->exchange(P.pressure);
+    extrapolate_solid_pressure(model_, P, nl_);  // Dirichlet values of the next PPE
+    dom_->exchange(P.pressure);
+  }
+
+  // 4. Correction, Eqs 12-13: V^{k+1} = V* - dt/rho grad P^{k+1}; r^{k+1} = r^k + dt V^{k+1}.
+  pressure_gradient(model_, P, nl_, P.pressure, work3_);
+  for (std::size_t i = 0; i < P.n_owned; ++i)
+    if (P.kind[i] == kFluid) {
+      P.velocity[i] -= dt / model_.rho * work3_[i];
+      P.position[i] += dt * P.velocity[i];
+    }
+  t_ += dt;
+  ++step_;
+  dt_ = next_dt();
+
+  // 5. Particles that changed owner migrate; ghosts are rebuilt.
+  ScopedPhase s(timers_, kHalo);
+  dom_->migrate(P, step_);
+  dom_->sort_by_cell(P);
+  dom_->build_halo(P);
+}
+
+void Simulation::write_output() {
+  ScopedPhase s(timers_, kOutput);
+  series_.write(comm_, t_, step_, P_);
+  last_out_step_ = step_;
+}
+
+void Simulation::progress(bool force) {
+  const double now = MPI_Wtime();
+  if (!force && now - last_progress_ < p_.progress_seconds) return;
+  last_progress_ = now;
+  const long long n = global_count();
+  if (rank_ != 0) return;
+  const double wall = now - wall_start_;
+  const double eta = t_ > 0 ? wall / t_ * std::max(0.0, p_.t_end - t_) : 0;
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "step %7ld  t %.5f s  dt %.3e s  particles %lld  PPE %3d it (res %.2e, %lld rows)  wall %.1f s  "
+                "ETA %.1f s\n",
+                step_, t_, dt_, n, static_cast<int>(ppe_stats_.iterations), static_cast<double>(ppe_stats_.residual),
+                static_cast<long long>(ppe_stats_.rows), wall, eta);
+  log_ << line << std::flush;
+}
+
+int Simulation::run() {
+  wall_start_ = MPI_Wtime();
+  last_progress_ = wall_start_;
+  const long long n = global_count();
+  if (rank_ == 0)
+    log_ << "mrmps " << MRMPS_VERSION << ": case " << p_.case_file << ", " << p_.dim << "D, " << n
+         << " particles on " << nranks_ << " rank(s), l0 " << p_.spacing << " m, n0 " << model_.at_re.n0
+         << ", end time " << p_.t_end << " s\n"
+         << std::flush;
+  int status = 0;
+  try {
+    write_output();
+    next_out_ = p_.out_interval;
+    const double eps = 1e-12 * std::max(1.0, p_.t_end);
+    while (t_ < p_.t_end - eps && (p_.max_steps < 0 || step_ < p_.max_steps)) {
+      advance();
+      const bool by_time = p_.out_interval > 0 && t_ >= next_out_ - eps;
+      const bool by_step = p_.out_every_steps > 0 && step_ % p_.out_every_steps == 0;
+      if (by_time || by_step) {
+        write_output();
+        while (p_.out_interval > 0 && next_out_ <= t_ + eps) next_out_ += p_.out_interval;
+      }
+      progress(false);
+    }
+    if (last_out_step_ != step_) write_output();  // the final state, unless just written
+  } catch (const RunError& e) {
+    timers_.enter(kOther);
+    if (rank_ == 0) log_ << "\nerror: " << e.what() << "\n";
+    try {
+      P_.n_owned = std::min(P_.n_owned, P_.size_all());
+      write_fields(comm_, p_.out_dir + "/crash.h5", t_, step_, P_);
+      if (rank_ == 0) log_ << "the state at the failure was written to " << p_.out_dir << "/crash.h5\n";
+    } catch (const std::exception& e2) {
+      if (rank_ == 0) log_ << "could not write the failure state: " << e2.what() << "\n";
+    }
+    status = 3;
+  }
+  progress(true);
+  summary();
+  return status;
+}
+
+void Simulation::summary() {
+  timers_.stop();
+  const double wall = MPI_Wtime() - wall_start_;
+  const long long n = global_count();
+  double rss[2] = {peak_rss_kb(), peak_rss_kb() - baseline_rss_kb_}, sum[2] = {0, 0}, mx = 0;
+  MPI_Reduce(rss, sum, 2, MPI_DOUBLE, MPI_SUM, 0, comm_);
+  MPI_Reduce(&rss[0], &mx, 1, MPI_DOUBLE, MPI_MAX, 0, comm_);
+  timers_.report(comm_, log_, step_);
+  if (rank_ != 0) return;
+  char line[512];
+  const double rate = wall > 0 ? double(n) * step_ / wall / nranks_ : 0;
+  std::snprintf(line, sizeof line,
+                "\nsteps %ld, simulated %.5f s, wall %.2f s\n"
+                "particle-steps per second per core: %.4g\n"
+                "PPE iterations per step: %.2f\n"
+                "peak memory: %.1f MB max per rank; %.0f B per particle (all ranks), %.0f B per particle above "
+                "start-up\n",
+                step_, t_, wall, rate, step_ > 0 ? double(ppe_iterations_) / step_ : 0.0, mx / 1024,
+                n > 0 ? sum[0] * 1024 / n : 0.0, n > 0 ? sum[1] * 1024 / n : 0.0);
+  log_ << line << "output: " << p_.out_dir << " (" << series_.count() << " field files; open "
+       << p_.out_dir << "/fields.xmf in ParaView)\n"
+       << std::flush;
+}
+
+}  // namespace mrmps

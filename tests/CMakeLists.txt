@@ -1,0 +1,82 @@
+# Tests: unit (operators, free surface, case reading), MPI (PPE at 1, 2, 4 ranks),
+# integration (hydrostatic, dam break, rank invariance, bad input). scripts/test runs them.
+find_package(GTest REQUIRED)
+find_program(PYTHON_FOR_TESTS NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT PYTHON_FOR_TESTS)
+  message(FATAL_ERROR "tests need /usr/bin/python3 with numpy and h5py (Debian python3-h5py)")
+endif()
+set(MRMPS_VALIDATION_DIR "${CMAKE_SOURCE_DIR}/../shared/validation" CACHE PATH
+    "Experimental data (read only; not copied into the project)")
+
+# mpirun as root and with more ranks than cores (CI and sessions run as root on 2 cores).
+set(MPI_TEST_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_btl_vader_single_copy_mechanism=none")
+set(MPIRUN ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG})
+set(MPIRUN_PRE ${MPIEXEC_PREFLAGS} --oversubscribe --bind-to none)
+
+add_executable(unit_tests test_main.cpp test_operators.cpp test_free_surface.cpp test_case_config.cpp)
+target_link_libraries(unit_tests PRIVATE mrmps_core GTest::gtest)
+add_test(NAME unit_tests COMMAND unit_tests)
+set_tests_properties(unit_tests PROPERTIES ENVIRONMENT "${MPI_TEST_ENV}"
+                     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+
+add_executable(mpi_tests test_main.cpp test_ppe.cpp)
+target_link_libraries(mpi_tests PRIVATE mrmps_core GTest::gtest)
+target_compile_definitions(mpi_tests PRIVATE MRMPS_CASES="${CMAKE_SOURCE_DIR}/cases")
+foreach(np 1 2 4)
+  add_test(NAME mpi_tests_np_${np} COMMAND ${MPIRUN} ${np} ${MPIRUN_PRE} $<TARGET_FILE:mpi_tests>)
+  set_tests_properties(mpi_tests_np_${np} PROPERTIES ENVIRONMENT "${MPI_TEST_ENV}" PROCESSORS ${np})
+endforeach()
+
+# --- integration: run the solver, then check its output with a post-processing script ---
+set(RUNS ${CMAKE_BINARY_DIR}/test_runs)
+function(mrmps_run name np case)
+  add_test(NAME ${name} COMMAND ${MPIRUN} ${np} ${MPIRUN_PRE} $<TARGET_FILE:mrmps> ${CMAKE_SOURCE_DIR}/cases/${case}
+           output.dir=${RUNS}/${name} ${ARGN})
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${MPI_TEST_ENV}" FIXTURES_SETUP ${name} PROCESSORS ${np})
+endfunction()
+function(mrmps_check name fixtures)
+  add_test(NAME ${name} COMMAND ${PYTHON_FOR_TESTS} ${ARGN})
+  set_tests_properties(${name} PROPERTIES FIXTURES_REQUIRED "${fixtures}")
+endfunction()
+
+mrmps_run(run_hydrostatic_2d 2 hydrostatic_2d.yaml)
+mrmps_check(check_hydrostatic_2d run_hydrostatic_2d ${CMAKE_CURRENT_SOURCE_DIR}/check_hydrostatic.py
+            ${RUNS}/run_hydrostatic_2d --depth 0.3 --time 1.0)
+mrmps_run(run_hydrostatic_3d 2 hydrostatic_3d.yaml)
+mrmps_check(check_hydrostatic_3d run_hydrostatic_3d ${CMAKE_CURRENT_SOURCE_DIR}/check_hydrostatic.py
+            ${RUNS}/run_hydrostatic_3d --depth 0.1 --time 1.0)
+
+mrmps_run(run_dambreak_2d 2 dambreak_2d.yaml time.end=0.25 output.interval=0.005)
+mrmps_check(check_dambreak_2d_front run_dambreak_2d ${CMAKE_SOURCE_DIR}/scripts/dambreak_front.py
+            ${RUNS}/run_dambreak_2d --validation ${MRMPS_VALIDATION_DIR} --check 0.05)
+
+# Rank invariance: 30 steps at KSP rtol 1e-10, np 1, 2, 4; fields by particle id.
+foreach(np 1 2 4)
+  mrmps_run(run_invariance_np_${np} ${np} dambreak_2d.yaml particles.spacing=0.004 time.max_steps=30
+            output.interval=0 output.every_steps=30 -pressure_ksp_rtol 1e-10)
+endforeach()
+foreach(np 2 4)
+  mrmps_check(check_invariance_np_${np} "run_invariance_np_1;run_invariance_np_${np}"
+              ${CMAKE_CURRENT_SOURCE_DIR}/compare_fields.py ${RUNS}/run_invariance_np_1 ${RUNS}/run_invariance_np_${np}
+              --rtol 1e-6)
+endforeach()
+
+# Bad input: non-zero exit and a message naming the key (and file, line) before any work.
+set(EXPECT ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh)
+set(D ${CMAKE_CURRENT_SOURCE_DIR}/data)
+function(mrmps_bad name regex)
+  add_test(NAME bad_input_${name} COMMAND bash ${EXPECT} "${regex}" $<TARGET_FILE:mrmps> ${ARGN})
+  set_tests_properties(bad_input_${name} PROPERTIES ENVIRONMENT "${MPI_TEST_ENV}")
+endfunction()
+mrmps_bad(malformed_yaml "bad_malformed.yaml', line 6.*malformed YAML" ${D}/bad_malformed.yaml)
+mrmps_bad(unknown_key "line 14.*key 'time.ednd': unknown key" ${D}/bad_unknown_key.yaml)
+mrmps_bad(missing_key "key 'particles.spacing': missing required key" ${D}/bad_missing_key.yaml)
+mrmps_bad(negative_spacing "line 8.*key 'particles.spacing': must be positive" ${D}/bad_negative_spacing.yaml)
+mrmps_bad(zero_spacing "command line override: key 'particles.spacing': must be positive"
+          ${CMAKE_SOURCE_DIR}/cases/hydrostatic_2d.yaml particles.spacing=0)
+mrmps_bad(fluid_outside "line 13.*key 'geometry.fluid.0': fluid box lies outside the tank" ${D}/bad_fluid_outside.yaml)
+mrmps_bad(missing_case "case file '.*no_such_case.yaml': cannot be opened" ${D}/no_such_case.yaml)
+mrmps_bad(unwritable_output "key 'output.dir': cannot create output directory"
+          ${CMAKE_SOURCE_DIR}/cases/hydrostatic_2d.yaml output.dir=/proc/mrmps_not_writable)
+mrmps_bad(unknown_petsc_option "unknown PETSc option.*-pressure_ksp_rtoll"
+          ${CMAKE_SOURCE_DIR}/cases/hydrostatic_2d.yaml output.dir=${RUNS}/bad_petsc -pressure_ksp_rtoll 1e-3)

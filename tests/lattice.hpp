@@ -1,0 +1,52 @@
+#pragma once
+/// Test helpers: particles on a square / cubic lattice.
+#include <random>
+
+#include "mrmps/domain.hpp"
+#include "mrmps/neighbor_search.hpp"
+#include "mrmps/operators.hpp"
+
+namespace mrmps::test {
+
+/// n^D fluid particles of spacing l0 from the origin, optionally shifted at random by
+/// up to `jitter` l0 per axis; ids in lattice order.
+inline Particles lattice(int dim, int n, double l0, double jitter = 0, unsigned seed = 7) {
+  Particles P;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-jitter, jitter);
+  const int nz = dim == 3 ? n : 1;
+  int64_t id = 0;
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        Vec3 x(i * l0, j * l0, dim == 3 ? k * l0 : 0.0);
+        for (int d = 0; d < dim; ++d) x[d] += u(rng) * l0;
+        P.push_back(x, Vec3::Zero(), 0.0, kFluid, l0, id++);
+      }
+  P.n_owned = P.size_all();
+  return P;
+}
+
+/// A cell grid around the lattice with cells of side h.
+inline CellGrid grid_for(int dim, int n, double l0, double h) {
+  CellGrid g;
+  g.dim = dim;
+  g.h = h;
+  for (int d = 0; d < dim; ++d) {
+    g.origin[d] = -2 * h;
+    g.n[d] = static_cast<long>((n * l0 + 4 * h) / h) + 1;
+  }
+  return g;
+}
+
+/// A model with the given radii factors (uniform fluid, rho 1000).
+inline MpsModel model(int dim, double re, double re_lap) {
+  CaseParams p;
+  p.dim = dim;
+  p.re_factor = re;
+  p.re_lap_factor = re_lap;
+  p.gravity = Vec3::Zero();
+  return MpsModel::from_case(p);
+}
+
+}  // namespace mrmps::test

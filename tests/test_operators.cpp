@@ -1,0 +1,126 @@
+/// Operators on lattices (Eqs 3-8): kernel, lattice constants, PND, gradient, divergence,
+/// Laplacian; exact on a full lattice, measured error on a perturbed one.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "lattice.hpp"
+#include "mrmps/kernel.hpp"
+
+using namespace mrmps;
+
+TEST(Kernel, ValuesOfEq3) {
+  // W(r) = re/(0.85 r + 0.15 re) - 1: infinite-free at r = 0 (1/0.15 - 1), zero at re.
+  EXPECT_DOUBLE_EQ(kernel_weight(0.0, 2.0), 1.0 / 0.15 - 1.0);
+  EXPECT_DOUBLE_EQ(kernel_weight(1.0, 2.0), 2.0 / 1.15 - 1.0);
+  EXPECT_NEAR(kernel_weight(2.0 - 1e-12, 2.0), 0.0, 1e-11);
+  EXPECT_EQ(kernel_weight(2.0, 2.0), 0.0);
+  EXPECT_EQ(kernel_weight(3.0, 2.0), 0.0);
+}
+
+TEST(Kernel, LatticeConstantsMatchMethodNotesTable) {
+  struct Row {
+    int dim;
+    double re;
+    int neighbours;
+    double n0, lambda0, F0;
+  } rows[] = {{2, 2.1, 12, 4.915981910408, 1.415613910118, 0.564750470961},
+              {2, 3.1, 28, 13.513218471953, 2.606489667451, 0.589018024440},
+              {2, 4.0, 44, 24.536028293238, 4.065986308727, 0.600887945517},
+              {3, 2.1, 32, 11.079345258264, 1.737412708583, 0.632440533256},
+              {3, 3.1, 122, 40.323180378415, 3.407209462454, 0.679569499540},
+              {3, 4.0, 250, 90.607796801120, 5.562669122455, 0.701902486472}};
+  for (const auto& r : rows) {
+    const auto c = lattice_constants(r.dim, r.re);
+    EXPECT_EQ(c.neighbours, r.neighbours) << r.dim << "D re " << r.re;
+    EXPECT_NEAR(c.n0, r.n0, 1e-11) << r.dim << "D re " << r.re;
+    EXPECT_NEAR(c.lambda0, r.lambda0, 1e-11) << r.dim << "D re " << r.re;
+    EXPECT_NEAR(c.surface_F0, r.F0, 1e-11) << r.dim << "D re " << r.re;
+  }
+}
+
+TEST(Kernel, SizeFactorEq19) {
+  EXPECT_EQ(size_factor(2.0, 1.0, 2.0, 1.0), 1.0);
+  // m_i A_{j->i} = m_j A_{i->j}
+  const double mi = 1000 * 0.002 * 0.002, mj = 1000 * 0.004 * 0.004;
+  EXPECT_NEAR(mi * size_factor(mi, 0.002, mj, 0.004), mj * size_factor(mj, 0.004, mi, 0.002), 1e-18);
+}
+
+namespace {
+
+struct Errors {
+  double pnd = 0, grad = 0, div = 0, lap = 0;
+};
+
+/// Max relative errors over interior particles (farther than re_lap from the lattice edge).
+Errors lattice_errors(int dim, int n, double jitter) {
+  const double l0 = 0.01;
+  const MpsModel m = test::model(dim, 2.1, dim == 2 ? 4.0 : 3.1);
+  Particles P = test::lattice(dim, n, l0, jitter);
+  const CellGrid g = test::grid_for(dim, n, l0, m.re_lap(l0));
+  NeighborList nl;
+  build_neighbor_list(P, g, m.re_lap_factor, nl);
+  std::vector<double> nd, phi(P.size_all()), quad(P.size_all()), div, lap;
+  std::vector<Vec3> grad, vel(P.size_all());
+  const Vec3 a(0.3, -0.7, dim == 3 ? 0.4 : 0.0);
+  Eigen::Matrix3d M;
+  M << 0.5, 0.2, -0.1, -0.3, 1.1, 0.4, 0.2, 0.6, -0.8;
+  if (dim == 2) M.row(2).setZero(), M.col(2).setZero();
+  for (std::size_t i = 0; i < P.size_all(); ++i) {
+    const Vec3& x = P.position[i];
+    phi[i] = 2.0 + a.dot(x);                 // linear field
+    vel[i] = M * x;                           // linear velocity, div = trace M
+    quad[i] = x.squaredNorm();                // lap = 2 D
+  }
+  number_density(m, P, nl, nd);
+  difference_gradient(m, P, nl, phi, grad);
+  divergence(m, P, nl, vel, div);
+  laplacian_scalar(m, P, nl, quad, lap);
+  Errors e;
+  const double margin = m.re_lap(l0) + 1e-9;
+  for (std::size_t i = 0; i < P.n_owned; ++i) {
+    bool interior = true;
+    for (int d = 0; d < dim; ++d)
+      interior = interior && P.position[i][d] > margin && P.position[i][d] < (n - 1) * l0 - margin;
+    if (!interior) continue;
+    e.pnd = std::max(e.pnd, std::abs(nd[i] - m.at_re.n0) / m.at_re.n0);
+    e.grad = std::max(e.grad, (grad[i] - a).norm() / a.norm());
+    e.div = std::max(e.div, std::abs(div[i] - M.trace()) / std::abs(M.trace()));
+    e.lap = std::max(e.lap, std::abs(lap[i] - 2.0 * dim) / (2.0 * dim));
+  }
+  return e;
+}
+
+}  // namespace
+
+TEST(Operators, ExactOnFullLattice2D) {
+  const Errors e = lattice_errors(2, 24, 0.0);
+  EXPECT_LT(e.pnd, 1e-12);
+  EXPECT_LT(e.grad, 1e-10);
+  EXPECT_LT(e.div, 1e-10);
+  EXPECT_LT(e.lap, 1e-10);
+}
+
+TEST(Operators, ExactOnFullLattice3D) {
+  const Errors e = lattice_errors(3, 12, 0.0);
+  EXPECT_LT(e.pnd, 1e-12);
+  EXPECT_LT(e.grad, 1e-10);
+  EXPECT_LT(e.div, 1e-10);
+  EXPECT_LT(e.lap, 1e-10);
+}
+
+TEST(Operators, PerturbedLatticeErrorIsBounded) {
+  // 10% random shifts: MPS operators are not consistent on irregular particles. The bounds
+  // are about 1.5x the errors measured (docs/validation.md lists them), so a change that
+  // makes the operators worse fails here.
+  for (int dim : {2, 3}) {
+    const Errors e = lattice_errors(dim, dim == 2 ? 24 : 12, 0.1);
+    std::printf("%dD perturbed 10%%: max rel. error PND %.3g, grad %.3g, div %.3g, lap %.3g\n", dim, e.pnd,
+                e.grad, e.div, e.lap);
+    EXPECT_GT(e.grad, 1e-6);  // the perturbation is real
+    EXPECT_LT(e.pnd, dim == 2 ? 0.06 : 0.06);
+    EXPECT_LT(e.grad, 0.6);
+    EXPECT_LT(e.div, 0.6);
+    EXPECT_LT(e.lap, 0.6);
+  }
+}
