@@ -63,7 +63,10 @@ Config::Config(const std::string& file, const std::vector<std::string>& override
                           " is out of range");
         next.reset(parent[std::stoul(parts[k])]);
       } else {
-        if (!parent[parts[k]].IsMap()) parent[parts[k]] = YAML::Node(YAML::NodeType::Map);
+        YAML::Node child = parent[parts[k]];
+        if (!child.IsDefined() || child.IsNull()) parent[parts[k]] = YAML::Node(YAML::NodeType::Map);
+        else if (child.IsScalar())
+          throw CaseError("command line override of key '" + key + "': '" + parts[k] + "' is a value, not a map");
         next.reset(parent[parts[k]]);
       }
       parent.reset(next);

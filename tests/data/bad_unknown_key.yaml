@@ -14,3 +14,4 @@ geometry:
 time:
   ednd: 1.0
 
+  end: 1.0

@@ -1,0 +1,60 @@
+#!/usr/bin/python3
+"""Hydrostatic check: after the run, fluid pressure against rho g (H - y).
+
+Asserts: bottom pressure (fluid particles of the lowest row) within 2% of rho g (H - y);
+largest fluid speed below 1% of sqrt(g H). Prints the least-squares slope of p(y) too.
+"""
+import argparse
+import glob
+import sys
+
+import h5py
+import numpy as np
+
+ap = argparse.ArgumentParser()
+ap.add_argument("outdir")
+ap.add_argument("--depth", type=float, required=True, help="water depth H above the floor at 0")
+ap.add_argument("--time", type=float, required=True, help="the last output must reach this time")
+ap.add_argument("--rho", type=float, default=1000.0)
+ap.add_argument("--g", type=float, default=9.81)
+ap.add_argument("--pressure-tol", type=float, default=0.02)
+ap.add_argument("--speed-tol", type=float, default=0.01)
+a = ap.parse_args()
+
+files = sorted(f for f in glob.glob(a.outdir + "/fields/[0-9]*.h5"))
+if not files:
+    sys.exit("FAIL: no output in " + a.outdir)
+with h5py.File(files[-1], "r") as f:
+    t = float(f.attrs["time"])
+    x = f["position"][:]
+    v = f["velocity"][:]
+    p = f["pressure"][:]
+    kind = f["kind"][:]
+    size = f["size"][:]
+fluid = kind == 0
+vert = 2 if np.ptp(x[:, 2]) > 0 else 1
+y = x[fluid, vert]
+pf = p[fluid]
+l0 = float(np.median(size[fluid]))
+H, rho, g = a.depth, a.rho, a.g
+bottom = y < l0
+p_bottom = pf[bottom].mean()
+p_expect = rho * g * (H - y[bottom].mean())
+err_bottom = (p_bottom - p_expect) / p_expect
+speed = np.linalg.norm(v[fluid], axis=1).max()
+limit = a.speed_tol * np.sqrt(g * H)
+slope = np.polyfit(y[y < H - 3 * l0], pf[y < H - 3 * l0], 1)[0]
+print(f"t = {t:.4f} s, {fluid.sum()} fluid particles")
+print(f"bottom pressure {p_bottom:.1f} Pa, expected {p_expect:.1f} Pa: error {100 * err_bottom:+.2f}% "
+      f"(tolerance {100 * a.pressure_tol:.0f}%)")
+print(f"pressure slope {-slope:.1f} Pa/m = {-slope / (rho * g):.4f} rho g")
+print(f"largest speed {speed:.4g} m/s, limit {limit:.4g} m/s ({100 * a.speed_tol:.0f}% of sqrt(gH))")
+ok = True
+if t < a.time - 1e-9:
+    print(f"FAIL: the run reached only t = {t}"); ok = False
+if abs(err_bottom) > a.pressure_tol:
+    print("FAIL: bottom pressure"); ok = False
+if speed > limit:
+    print("FAIL: particles are not calm"); ok = False
+print("PASS" if ok else "FAIL")
+sys.exit(0 if ok else 1)
