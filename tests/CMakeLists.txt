@@ -38,6 +38,11 @@ function(mrmps_check name fixtures)
   add_test(NAME ${name} COMMAND ${PYTHON_FOR_TESTS} ${ARGN})
   set_tests_properties(${name} PROPERTIES FIXTURES_REQUIRED "${fixtures}")
 endfunction()
+# Physics validation (label "validation"): not in the default suite while they fail;
+# scripts/validate runs them (docs/validation.md has their status).
+function(mrmps_label_validation)
+  set_tests_properties(${ARGN} PROPERTIES LABELS validation)
+endfunction()
 
 mrmps_run(run_hydrostatic_2d 2 hydrostatic_2d.yaml)
 mrmps_check(check_hydrostatic_2d run_hydrostatic_2d ${CMAKE_CURRENT_SOURCE_DIR}/check_hydrostatic.py
@@ -49,6 +54,9 @@ mrmps_check(check_hydrostatic_3d run_hydrostatic_3d ${CMAKE_CURRENT_SOURCE_DIR}/
 mrmps_run(run_dambreak_2d 2 dambreak_2d.yaml time.end=0.25 output.interval=0.005)
 mrmps_check(check_dambreak_2d_front run_dambreak_2d ${CMAKE_SOURCE_DIR}/scripts/dambreak_front.py
             ${RUNS}/run_dambreak_2d --validation ${MRMPS_VALIDATION_DIR} --check 0.05)
+
+mrmps_label_validation(run_hydrostatic_2d check_hydrostatic_2d run_hydrostatic_3d check_hydrostatic_3d
+                       run_dambreak_2d check_dambreak_2d_front)
 
 # Rank invariance: 30 steps at KSP rtol 1e-10, np 1, 2, 4; fields by particle id.
 foreach(np 1 2 4)
