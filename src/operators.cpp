@@ -31,30 +31,33 @@ void number_density(const MpsModel& m, const Particles& P, const NeighborList& n
   }
 }
 
-void laplacian_vector(const MpsModel& m, const Particles& P, const NeighborList& nl,
-                      const std::vector<Vec3>& v, std::vector<Vec3>& out) {
-  out.resize(P.size_all());
-  for (std::size_t i = 0; i < P.n_owned; ++i) {
-    Vec3 s = Vec3::Zero();
-    const double Li = P.size[i];
-    for_each_neighbor(m, P, nl, i, m.re_lap_factor, [&](int32_t j, const Pair&, double W, double) {
-      s += laplacian_coefficient(m, Li, P.size[j], W) * (v[j] - v[i]);
-    });
-    out[i] = s;  // Eq 7 / Eq 20
-  }
-}
+namespace {
 
-void laplacian_scalar(const MpsModel& m, const Particles& P, const NeighborList& nl,
-                      const std::vector<double>& phi, std::vector<double>& out) {
+/// <lap phi>_i of Eq 7 / Eq 20 for a field of any value type T (scalar or Vec3).
+template <class T>
+void laplacian(const MpsModel& m, const Particles& P, const NeighborList& nl, const std::vector<T>& phi,
+               std::vector<T>& out, const T& zero) {
   out.resize(P.size_all());
   for (std::size_t i = 0; i < P.n_owned; ++i) {
-    double s = 0;
+    T s = zero;
     const double Li = P.size[i];
     for_each_neighbor(m, P, nl, i, m.re_lap_factor, [&](int32_t j, const Pair&, double W, double) {
       s += laplacian_coefficient(m, Li, P.size[j], W) * (phi[j] - phi[i]);
     });
-    out[i] = s;  // Eq 7 / Eq 20
+    out[i] = s;
   }
+}
+
+}  // namespace
+
+void laplacian_vector(const MpsModel& m, const Particles& P, const NeighborList& nl,
+                      const std::vector<Vec3>& v, std::vector<Vec3>& out) {
+  laplacian<Vec3>(m, P, nl, v, out, Vec3::Zero());
+}
+
+void laplacian_scalar(const MpsModel& m, const Particles& P, const NeighborList& nl,
+                      const std::vector<double>& phi, std::vector<double>& out) {
+  laplacian<double>(m, P, nl, phi, out, 0.0);
 }
 
 void divergence(const MpsModel& m, const Particles& P, const NeighborList& nl,
