@@ -45,6 +45,7 @@ add_library(mrmps_core STATIC
   src/domain.cpp
   src/operators.cpp
   src/free_surface.cpp
+  src/collision.cpp
   src/ppe.cpp
   src/io.cpp
   src/timers.cpp

@@ -323,6 +323,18 @@ CaseParams read_case(const std::string& file, const std::vector<std::string>& ov
   p.gamma = c.get_double("ppe.gamma", 0.01);
   if (p.gamma < 0 || p.gamma > 1) c.fail("ppe.gamma", "must lie in [0, 1]");
   p.clamp_negative = c.get_bool("ppe.clamp_negative", true);
+  p.collision = c.get_bool("collision.enabled", true);
+  p.collision_distance = c.get_double("collision.distance", 0.85);
+  p.collision_restitution = c.get_double("collision.restitution", 0.2);
+  if (p.collision_distance <= 0 || p.collision_distance >= 1) c.fail("collision.distance", "must lie in (0, 1)");
+  if (p.collision_restitution < 0 || p.collision_restitution > 1) c.fail("collision.restitution", "must lie in [0, 1]");
+  const std::string walls = c.get_string("ppe.walls", "unknowns");
+  if (walls != "extrapolated" && walls != "unknowns") c.fail("ppe.walls", "must be 'extrapolated' or 'unknowns'");
+  p.walls_unknown = walls == "unknowns";
+  const std::string grad = c.get_string("ppe.gradient", "min");
+  if (grad != "symmetric" && grad != "min") c.fail("ppe.gradient", "must be 'symmetric' or 'min'");
+  p.gradient_min = grad == "min";
+  p.gradient_correction = c.get_bool("ppe.gradient_correction", false);
 
   p.surface_pnd_low = c.get_double("free_surface.pnd_low", 0.80);
   p.surface_pnd_high = c.get_double("free_surface.pnd_high", 0.97);

@@ -2,8 +2,7 @@
 /// Particle interaction models, Eqs 4-8 and 16-20.
 #include "mrmps/operators.hpp"
 
-#include <algorithm>
-
+#include <Eigen/LU>
 #include <algorithm>
 
 namespace mrmps {
@@ -16,6 +15,8 @@ MpsModel MpsModel::from_case(const CaseParams& p) {
   m.gravity = p.gravity;
   m.re_factor = p.re_factor;
   m.re_lap_factor = p.re_lap_factor;
+  m.gradient_min = p.gradient_min;
+  m.gradient_correction = p.gradient_correction;
   m.at_re = lattice_constants(p.dim, p.re_factor);
   m.at_lap = lattice_constants(p.dim, p.re_lap_factor);
   return m;
@@ -78,10 +79,22 @@ void pressure_gradient(const MpsModel& m, const Particles& P, const NeighborList
   out.resize(P.size_all());
   const double c = m.dim / m.at_re.n0;
   for (std::size_t i = 0; i < P.n_owned; ++i) {
+    double p_hat = p[i];  // P^_i: the smallest pressure around i (Koshizuka et al. 1998)
+    if (m.gradient_min)
+      for_each_neighbor(m, P, nl, i, m.re_factor,
+                        [&](int32_t j, const Pair&, double, double) { p_hat = std::min(p_hat, p[j]); });
     Vec3 s = Vec3::Zero();
+    Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
     for_each_neighbor(m, P, nl, i, m.re_factor, [&](int32_t j, const Pair& q, double W, double A) {
-      s += (p[j] + p[i]) / (q.dist * q.dist) * W * A * q.r;
+      const double pair = m.gradient_min ? p[j] - p_hat : p[j] + p[i];
+      s += pair / (q.dist * q.dist) * W * A * q.r;
+      if (m.gradient_correction) M += (c * W * A / (q.dist * q.dist)) * (q.r * q.r.transpose());
     });
+    if (m.gradient_correction) {
+      // Corrective matrix (Khayyer & Gotoh 2011): exact for linear fields on any arrangement.
+      if (m.dim == 2) M(2, 2) = 1.0;
+      if (!P.free_surface[i] && std::abs(M.determinant()) > 0.2) s = M.inverse() * s;
+    }
     out[i] = c * s;  // Eq 18 (Eq 5 when A = 1)
   }
 }
@@ -102,6 +115,27 @@ void difference_gradient(const MpsModel& m, const Particles& P, const NeighborLi
 }  // namespace mrmps
 
 namespace mrmps {
+
+void extrapolate_dummy_pressure(const MpsModel& m, Particles& P, const NeighborList& nl) {
+  for (std::size_t i = 0; i < P.n_owned; ++i) {
+    if (P.kind[i] != kDummy) continue;
+    int32_t wall = -1;
+    double best = 0;
+    for (const int32_t* it = nl.begin(i); it != nl.end(i); ++it) {  // id order: ties go to the lower id
+      const int32_t j = *it;
+      if (P.kind[j] != kWall) continue;
+      const double d2 = (P.position[j] - P.position[i]).squaredNorm();
+      if (wall < 0 || d2 < best) {
+        wall = j;
+        best = d2;
+      }
+    }
+    double p = 0;
+    if (wall >= 0 && P.pressure[wall] > 0)
+      p = std::max(0.0, P.pressure[wall] + m.rho * m.gravity.dot(P.position[i] - P.position[wall]));
+    P.pressure[i] = p;
+  }
+}
 
 void extrapolate_solid_pressure(const MpsModel& m, Particles& P, const NeighborList& nl) {
   for (std::size_t i = 0; i < P.n_owned; ++i) {

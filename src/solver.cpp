@@ -41,8 +41,11 @@ Simulation::Simulation(MPI_Comm comm, const CaseParams& p, std::ostream& log)
   MPI_Comm_size(comm_, &nranks_);
   baseline_rss_kb_ = peak_rss_kb();
   surface_ = SurfaceRule{p.surface_pnd_low, p.surface_pnd_high, p.surface_alpha};
-  ppe_settings_ = PpeSettings{p.gamma, p.clamp_negative};
+  ppe_settings_ = PpeSettings{p.gamma, p.clamp_negative, p.walls_unknown};
+  collision_ = CollisionSettings{p.collision, p.collision_distance, p.collision_restitution};
   l_min_ = p.spacing;
+  for (const auto& b : p.fluid)
+    p_ref_ = std::max(p_ref_, p.rho * p.gravity.norm() * (b.max[p.vertical()] - p.tank.min[p.vertical()]));
 
   timers_.enter(kOther);
   const CellGrid grid = case_cell_grid(p);
@@ -80,7 +83,14 @@ void Simulation::initial_hydrostatic_pressure() {
       }
   }
   dom_->exchange(P_.pressure);
-  extrapolate_solid_pressure(model_, P_, nl_);
+  extrapolate_wall_pressures();
+}
+
+void Simulation::extrapolate_wall_pressures() {
+  // ppe.walls: extrapolated: all solids from the fluid (Dirichlet values of the next PPE);
+  // unknowns: dummies from their nearest wall particle.
+  if (ppe_settings_.walls_unknown) extrapolate_dummy_pressure(model_, P_, nl_);
+  else extrapolate_solid_pressure(model_, P_, nl_);
   dom_->exchange(P_.pressure);
 }
 
@@ -98,16 +108,19 @@ void Simulation::refresh_neighbors() {
 double Simulation::next_dt() {
   // Courant (C L_min / |v|max), viscous (0.125 L_min^2 / nu) and maximum step (section 5).
   // Pressure stiffness: Eq 5 with P_i + P_j pushes neighbours apart with a force that grows
-  // with P; a particle oscillates at omega ~ sqrt(P/rho)/l0, so dt <= C_p l0 / sqrt(Pmax/rho)
+  // with P; a particle oscillates at omega ~ sqrt(P/rho)/l0, so dt <= C_p l0 / sqrt(P_ref/rho)
   // (docs/numerics.md: without it the hydrostatic tank goes unstable at dt > 0.4 l0/sqrt(P/rho)).
-  double local[2] = {0, 0}, global2[2] = {0, 0};
+  // P_ref is the hydrostatic pressure of the deepest fluid at t = 0, not the instantaneous
+  // maximum: a pressure spike would shrink dt, which raises the 1/dt^2 PND term of Eq 9 and
+  // the next spike, a feedback that collapses the step (measured on the 2D dam break).
+  double vmax = 0;
   for (std::size_t i = 0; i < P_.n_owned; ++i) {
     const double v = P_.velocity[i].norm();
-    local[0] = std::isfinite(v) ? std::max(local[0], v) : std::numeric_limits<double>::infinity();
-    if (P_.kind[i] == kFluid) local[1] = std::max(local[1], P_.pressure[i]);
+    vmax = std::isfinite(v) ? std::max(vmax, v) : std::numeric_limits<double>::infinity();
   }
-  MPI_Allreduce(local, global2, 2, MPI_DOUBLE, MPI_MAX, comm_);
-  const double global = global2[0], c_pressure = std::sqrt(std::max(0.0, global2[1]) / model_.rho);
+  double global = 0;
+  MPI_Allreduce(&vmax, &global, 1, MPI_DOUBLE, MPI_MAX, comm_);
+  const double c_pressure = std::sqrt(p_ref_ / model_.rho);
   if (!std::isfinite(global))
     throw RunError("step " + std::to_string(step_) + ": velocity is not finite (NaN or Inf): the run blew up");
   if (p_.dt_fixed > 0) return p_.dt_fixed;
@@ -116,6 +129,10 @@ double Simulation::next_dt() {
   if (global > 0) dt = std::min(dt, p_.courant * l_min_ / global);
   if (c_pressure > 0) dt = std::min(dt, p_.pressure_courant * l_min_ / c_pressure);
   if (model_.nu > 0) dt = std::min(dt, p_.viscous_factor * l_min_ * l_min_ / model_.nu);
+  if (dt_start_ == 0) dt_start_ = dt;
+  if (dt < 1e-4 * dt_start_)
+    throw RunError("step " + std::to_string(step_) + ": the time step collapsed to " + std::to_string(dt) +
+                   " s (largest speed " + std::to_string(global) + " m/s): the run blew up");
   return dt;
 }
 
@@ -140,11 +157,11 @@ void Simulation::advance() {
   // dt g of water held at rest: their hydrostatic support comes with their Dirichlet pressure.
   work3_ = P.velocity;
   for (std::size_t j = 0; j < P.size_all(); ++j)
-    if (is_solid(P.kind[j])) work3_[j] = dt * model_.gravity;
+    if (is_solid(P.kind[j])) work3_[j] = ppe_settings_.walls_unknown ? Vec3::Zero() : Vec3(dt * model_.gravity);
   divergence(model_, P, nl_, work3_, work1_);
   {
     ScopedPhase s(timers_, kPpeAssembly);
-    ppe_.number_unknowns(P, *dom_);
+    ppe_.number_unknowns(P, *dom_, ppe_settings_.walls_unknown);
     ppe_.assemble(model_, ppe_settings_, P, nl_, work1_, dt);
   }
   {
@@ -155,17 +172,22 @@ void Simulation::advance() {
   {
     ScopedPhase s(timers_, kHalo);
     dom_->exchange(P.pressure);
-    extrapolate_solid_pressure(model_, P, nl_);  // Dirichlet values of the next PPE
-    dom_->exchange(P.pressure);
+    extrapolate_wall_pressures();
   }
 
   // 4. Correction, Eqs 12-13: V^{k+1} = V* - dt/rho grad P^{k+1}; r^{k+1} = r^k + dt V^{k+1}.
   pressure_gradient(model_, P, nl_, P.pressure, work3_);
   for (std::size_t i = 0; i < P.n_owned; ++i)
-    if (P.kind[i] == kFluid) {
-      P.velocity[i] -= dt / model_.rho * work3_[i];
-      P.position[i] += dt * P.velocity[i];
+    if (P.kind[i] == kFluid) P.velocity[i] -= dt / model_.rho * work3_[i];
+  if (collision_.enabled) {
+    {
+      ScopedPhase s(timers_, kHalo);
+      dom_->exchange(P.velocity);
     }
+    apply_collisions(model_, collision_, P, nl_, work3_);
+  }
+  for (std::size_t i = 0; i < P.n_owned; ++i)
+    if (P.kind[i] == kFluid) P.position[i] += dt * P.velocity[i];
   t_ += dt;
   ++step_;
   dt_ = next_dt();

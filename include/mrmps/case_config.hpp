@@ -90,7 +90,13 @@ struct CaseParams {
   std::vector<Box> fluid;          ///< geometry.fluid[].min/max
   std::vector<Box> obstacles;      ///< geometry.obstacles[].min/max
   double gamma = 0.01;             ///< ppe.gamma of Eq 9
+  bool collision = true;           ///< collision.enabled
+  double collision_distance = 0.85;///< collision.distance (fraction of l0)
+  double collision_restitution = 0.2; ///< collision.restitution
   bool clamp_negative = true;      ///< ppe.clamp_negative
+  bool walls_unknown = true;       ///< ppe.walls: "unknowns" (first layer in the PPE) or "extrapolated"
+  bool gradient_min = true;        ///< ppe.gradient: "symmetric" (Eq 5, P_i + P_j) or "min" (P_j - P^_i)
+  bool gradient_correction = false;///< ppe.gradient_correction: corrective matrix on the gradient
   double surface_pnd_low = 0.80;   ///< free_surface.pnd_low (n < low n0: surface)
   double surface_pnd_high = 0.97;  ///< free_surface.pnd_high (n >= high n0: interior)
   double surface_alpha = 0.9;      ///< free_surface.alpha (|F| > alpha |F|0)

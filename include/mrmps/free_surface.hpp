@@ -18,7 +18,8 @@ struct SurfaceRule {
 Vec3 surface_vector(const MpsModel& m, const Particles& P, const NeighborList& nl, std::size_t i);
 
 /// Flag owned fluid, wall and body particles as free surface (P.free_surface), from their
-/// number density P.number_density and Eq 14. Dummies are never surface (not in the PPE).
+/// number density P.number_density and Eq 14. Wall particles use the PND rule alone
+/// (n < pnd_high n0). Dummies are never surface (not in the PPE).
 /// Returns the number of owned surface particles.
 std::size_t detect_free_surface(const MpsModel& m, const SurfaceRule& rule, Particles& P,
                                 const NeighborList& nl);

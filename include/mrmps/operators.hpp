@@ -19,6 +19,8 @@ struct MpsModel {
   double rho = 1000, nu = 0;
   Vec3 gravity = Vec3::Zero();
   double re_factor = 2.1, re_lap_factor = 4.0;
+  bool gradient_min = false;         ///< P_j - P^_i (Koshizuka et al. 1998) instead of P_i + P_j
+  bool gradient_correction = false;  ///< multiply the gradient by [D/n0 sum r r^T W / r^2]^-1
   LatticeConstants at_re;   ///< n0, |F|0 for PND, gradient, divergence, surface
   LatticeConstants at_lap;  ///< n0 and lambda0/l0^2 for the Laplacian
 
@@ -94,5 +96,9 @@ namespace mrmps {
 /// P_s = sum_f W_sf (P_f + rho g.(r_s - r_f)) / sum_f W_sf (0 with no fluid neighbour),
 /// with W at the Laplacian radius. They enter Eq 5 with it, and the next PPE as Dirichlet values.
 void extrapolate_solid_pressure(const MpsModel& m, Particles& P, const NeighborList& nl);
+
+/// ppe.walls: unknowns: dummies take their nearest wall particle's pressure plus the
+/// hydrostatic offset rho g.(r_d - r_w) (0 when that wall particle has P = 0).
+void extrapolate_dummy_pressure(const MpsModel& m, Particles& P, const NeighborList& nl);
 
 }  // namespace mrmps

@@ -16,6 +16,7 @@ namespace mrmps {
 struct PpeSettings {
   double gamma = 0.01;          ///< weight of the PND term in Eq 9
   bool clamp_negative = true;   ///< P < 0 set to 0 after the solve
+  bool walls_unknown = false;   ///< first wall layer in the PPE (dummies outside it)
 };
 
 /// Result of one pressure solve.
@@ -27,7 +28,9 @@ struct PpeStats {
 };
 
 /// True for kinds whose particles are PPE unknowns (fluid that is not free surface).
-inline bool is_unknown_kind(int32_t kind) { return kind == kFluid; }
+inline bool is_unknown_kind(int32_t kind, bool walls_unknown) {
+  return kind == kFluid || (walls_unknown && kind == kWall);
+}
 /// True for solid particles (wall, dummy): Dirichlet values in the PPE.
 inline bool is_solid(int32_t kind) { return kind == kWall || kind == kDummy; }
 
@@ -41,7 +44,7 @@ class PressureSolver {
 
   /// Number the unknowns (owned, in the PPE, not free surface) with global rows
   /// (offset by MPI_Exscan) and refresh P.ppe_row of the ghosts.
-  PetscInt number_unknowns(Particles& P, const Domain& dom);
+  PetscInt number_unknowns(Particles& P, const Domain& dom, bool walls_unknown);
   /// Assemble A = -m_i <lap>_i (Eq 7 / Eq 20 with lambda0, symmetric) over fluid unknowns and
   /// the right-hand side b_i = -m_i [(1-gamma) rho/dt div V*_i - gamma rho/dt^2 (n_i - n0)/n0]
   /// (Eq 9). Neighbours that are not unknowns are Dirichlet values: free-surface fluid (0)
@@ -65,6 +68,7 @@ class PressureSolver {
   Vec x_ = nullptr, b_ = nullptr;
   PetscInt row_begin_ = 0, n_local_ = 0, n_global_ = 0;
   std::vector<int32_t> row_particle_;  ///< local row -> owned particle index
+  bool walls_unknown_ = false;
 };
 
 }  // namespace mrmps

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "mrmps/case_config.hpp"
+#include "mrmps/collision.hpp"
 #include "mrmps/domain.hpp"
 #include "mrmps/free_surface.hpp"
 #include "mrmps/io.hpp"
@@ -47,6 +48,7 @@ class Simulation {
  private:
   double next_dt();
   void initial_hydrostatic_pressure();
+  void extrapolate_wall_pressures();
   void refresh_neighbors();
   void write_output();
   void progress(bool force);
@@ -59,6 +61,7 @@ class Simulation {
   MpsModel model_;
   SurfaceRule surface_;
   PpeSettings ppe_settings_;
+  CollisionSettings collision_;
   std::unique_ptr<Domain> dom_;
   Particles P_;
   NeighborList nl_;
@@ -68,7 +71,7 @@ class Simulation {
   FieldSeries series_;
   std::vector<Vec3> work3_;
   std::vector<double> work1_;
-  double t_ = 0, dt_ = 0, next_out_ = 0, l_min_ = 0;
+  double t_ = 0, dt_ = 0, next_out_ = 0, l_min_ = 0, p_ref_ = 0, dt_start_ = 0;
   long step_ = 0, last_out_step_ = -1;
   long long ppe_iterations_ = 0;
   double wall_start_ = 0, last_progress_ = 0, baseline_rss_kb_ = 0;

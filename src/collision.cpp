@@ -1,0 +1,37 @@
+/// @file collision.cpp
+/// Particle collision model for particles that come too close (docs/numerics.md).
+#include "mrmps/collision.hpp"
+
+namespace mrmps {
+
+std::size_t apply_collisions(const MpsModel& m, const CollisionSettings& c, Particles& P, const NeighborList& nl,
+                             std::vector<Vec3>& work) {
+  work.assign(P.velocity.begin(), P.velocity.begin() + P.n_owned);
+  std::size_t corrected = 0;
+  for (std::size_t i = 0; i < P.n_owned; ++i) {
+    if (P.kind[i] != kFluid) continue;
+    const double mi = m.mass(P.size[i]);
+    Vec3 dv = Vec3::Zero();
+    for (const int32_t* it = nl.begin(i); it != nl.end(i); ++it) {
+      const int32_t j = *it;
+      const double limit = c.distance_ratio * 0.5 * (P.size[i] + P.size[j]);
+      const Vec3 r = P.position[j] - P.position[i];
+      const double d2 = r.squaredNorm();
+      if (d2 >= limit * limit || d2 == 0) continue;
+      const Vec3 n = r / std::sqrt(d2);
+      const double approach = (P.velocity[i] - P.velocity[j]).dot(n);  // > 0: closing in
+      if (approach <= 0) continue;
+      // Share of the momentum exchange taken by i: m_j/(m_i+m_j); a solid j does not move.
+      const double share = P.kind[j] == kFluid ? m.mass(P.size[j]) / (mi + m.mass(P.size[j])) : 1.0;
+      dv -= (1.0 + c.restitution) * share * approach * n;
+    }
+    if (dv.squaredNorm() > 0) {
+      work[i] = P.velocity[i] + dv;
+      ++corrected;
+    }
+  }
+  std::copy(work.begin(), work.end(), P.velocity.begin());
+  return corrected;
+}
+
+}  // namespace mrmps
