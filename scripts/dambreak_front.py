@@ -23,8 +23,10 @@ the linearly interpolated simulated Z(T); the relative error (Z_sim-Z_ref)/Z_ref
 is summarised (n, mean, max |.|, RMS) as a markdown table, printed and saved
 to <out-prefix>.md; the plot goes to <out-prefix>.png (default OUTDIR/front.*).
 
---check TOL exits 1 if max |rel. error| against Martin & Moyce (1952) a=2.25in
-or Koshizuka et al. (1995) experiment exceeds TOL, else prints PASS.
+--check TOL exits 1 if max |rel. error| against any data set of --check-sets
+(default mm225,k95: Martin & Moyce (1952) a=2.25in and Koshizuka et al. (1995)
+experiment; ko96 is the Koshizuka & Oka (1996) MPS calculation) exceeds TOL,
+else prints PASS.
 Always exits 1 if the run has < 5 output files or does not reach T = 2.5.
 """
 import argparse
@@ -92,6 +94,8 @@ def main(argv=None):
     ap.add_argument("--column-width", type=float, default=0.146, help="L [m]")
     ap.add_argument("--out-prefix", help="default OUTDIR/front")
     ap.add_argument("--check", type=float, metavar="TOL")
+    ap.add_argument("--check-sets", default="mm225,k95",
+                    help="comma-separated data-set keys checked by --check: mm225, mm1125, k95, ko96")
     a = ap.parse_args(argv)
     L = a.column_width
     prefix = a.out_prefix or os.path.join(a.outdir, "front")
@@ -123,7 +127,12 @@ def main(argv=None):
 
     # Compare with reference data
     rows, refs = [], {}
+    check_sets = set(a.check_sets.split(","))
+    unknown = check_sets - {d[0] for d in DATASETS}
+    if unknown:
+        ap.error("unknown --check-sets keys: " + ", ".join(sorted(unknown)))
     for key, label, fname, tc, zc, is_exp, checked in DATASETS:
+        checked = key in check_sets
         path = os.path.join(a.validation, fname)
         if not os.path.isfile(path):
             print(f"dambreak_front: warning: missing validation file {path}", file=sys.stderr)
@@ -189,7 +198,7 @@ def main(argv=None):
                 failed.append(f"{label}: no points compared")
             elif mx > a.check:
                 failed.append(f"{label}: max |rel. err| = {mx:.4f} > {a.check:g}")
-        missing = [d[1] for d in DATASETS if d[6] and d[0] not in refs]
+        missing = [d[1] for d in DATASETS if d[0] in check_sets and d[0] not in refs]
         failed += [f"{m}: validation file missing" for m in missing]
         if failed:
             for msg in failed:

@@ -93,7 +93,9 @@ void pressure_gradient(const MpsModel& m, const Particles& P, const NeighborList
     if (m.gradient_correction) {
       // Corrective matrix (Khayyer & Gotoh 2011): exact for linear fields on any arrangement.
       if (m.dim == 2) M(2, 2) = 1.0;
-      if (!P.free_surface[i] && std::abs(M.determinant()) > 0.2) s = M.inverse() * s;
+      // Skipped where the neighbourhood is too one-sided to invert safely (det <= 0.2; a
+      // full lattice gives det = 1).
+      if (std::abs(M.determinant()) > 0.2) s = M.inverse() * s;
     }
     out[i] = c * s;  // Eq 18 (Eq 5 when A = 1)
   }
