@@ -17,18 +17,48 @@ inline double row_scale(const MpsModel& m, double L) { return m.mass(L) / m.rho;
 
 }  // namespace
 
-PressureSolver::PressureSolver(MPI_Comm comm) : comm_(comm) {
-  check(KSPCreate(comm_, &ksp_), "KSPCreate");
-  check(KSPSetOptionsPrefix(ksp_, "pressure_"), "KSPSetOptionsPrefix");
-  check(KSPSetType(ksp_, KSPCG), "KSPSetType");
+/// BoomerAMG settings that are mrmps defaults (each overridable on the command line or in the
+/// case file). Measured on the 2D dam break, 13,304 particles, 60 steps, 1 rank
+/// (docs/performance.md): PETSc's defaults 1.36e5 particle-steps/s, 4.9 iterations; these
+/// 1.91e5 particle-steps/s, 6.9 iterations.
+const char* const kHypreDefaults[][2] = {{"-pressure_pc_hypre_boomeramg_coarsen_type", "HMIS"},
+                                         {"-pressure_pc_hypre_boomeramg_agg_nl", "1"},
+                                         {"-pressure_pc_hypre_boomeramg_interp_type", "ext+i"},
+                                         {"-pressure_pc_hypre_boomeramg_P_max", "4"},
+                                         {"-pressure_pc_hypre_boomeramg_strong_threshold", "0.5"}};
+
+/// Insert the BoomerAMG defaults the user did not set; returns the names inserted.
+static std::vector<std::string> insert_hypre_defaults() {
+  std::vector<std::string> inserted;
+  for (const auto& kv : kHypreDefaults) {
+    PetscBool set = PETSC_FALSE;
+    check(PetscOptionsHasName(nullptr, nullptr, kv[0], &set), "PetscOptionsHasName");
+    if (set) continue;
+    check(PetscOptionsSetValue(nullptr, kv[0], kv[1]), "PetscOptionsSetValue");
+    inserted.push_back(kv[0] + 1);
+  }
+  return inserted;
+}
+
+/// Create the pressure KSP: prefix pressure_, CG + BoomerAMG, rtol 1e-8, nonzero initial
+/// guess; KSPSetFromOptions last, so that every default can be overridden.
+static KSP create_pressure_ksp(MPI_Comm comm) {
+  KSP ksp;
+  check(KSPCreate(comm, &ksp), "KSPCreate");
+  check(KSPSetOptionsPrefix(ksp, "pressure_"), "KSPSetOptionsPrefix");
+  check(KSPSetType(ksp, KSPCG), "KSPSetType");
   PC pc;
-  check(KSPGetPC(ksp_, &pc), "KSPGetPC");
+  check(KSPGetPC(ksp, &pc), "KSPGetPC");
   check(PCSetType(pc, PCHYPRE), "PCSetType");
   check(PCHYPRESetType(pc, "boomeramg"), "PCHYPRESetType");
-  check(KSPSetTolerances(ksp_, 1e-8, 1e-50, 1e5, 1000), "KSPSetTolerances");
-  check(KSPSetInitialGuessNonzero(ksp_, PETSC_TRUE), "KSPSetInitialGuessNonzero");
-  check(KSPSetFromOptions(ksp_), "KSPSetFromOptions");  // last: every default overridable
+  check(KSPSetTolerances(ksp, 1e-8, 1e-50, 1e5, 1000), "KSPSetTolerances");
+  check(KSPSetInitialGuessNonzero(ksp, PETSC_TRUE), "KSPSetInitialGuessNonzero");
+  check(KSPSetFromOptions(ksp), "KSPSetFromOptions");
+  return ksp;
 }
+
+PressureSolver::PressureSolver(MPI_Comm comm)
+    : comm_(comm), hypre_defaults_(insert_hypre_defaults()), ksp_(create_pressure_ksp(comm)) {}
 
 PressureSolver::~PressureSolver() {
   if (A_) MatDestroy(&A_);
@@ -54,10 +84,12 @@ std::vector<std::string> PressureSolver::check_options() {
   check(MatCreateVecs(A, &x, &b), "MatCreateVecs");
   check(VecSet(b, 1.0), "VecSet");
   check(VecSet(x, 0.0), "VecSet");
-  check(KSPSetOperators(ksp_, A, A), "KSPSetOperators");
-  check(KSPSetFromOptions(ksp_), "KSPSetFromOptions");
-  check(KSPSetUp(ksp_), "KSPSetUp");
-  check(KSPSolve(ksp_, b, x), "KSPSolve");
+  // A throw-away KSP configured like the real one, so the real one keeps no trace of it.
+  KSP ksp = create_pressure_ksp(comm_);
+  check(KSPSetOperators(ksp, A, A), "KSPSetOperators");
+  check(KSPSetUp(ksp), "KSPSetUp");
+  check(KSPSolve(ksp, b, x), "KSPSolve");
+  KSPDestroy(&ksp);
   MatDestroy(&A);
   VecDestroy(&x);
   VecDestroy(&b);
@@ -74,7 +106,8 @@ std::vector<std::string> PressureSolver::check_options() {
                                   "options_view", "options_monitor", "check_pointer_intensity"};
     bool ok = false;
     for (const char* l : later) ok = ok || name == l;
-    if (name.rfind("mrmps_", 0) == 0) ok = true;
+    // Our BoomerAMG defaults are unused when another preconditioner is chosen.
+    for (const auto& d : hypre_defaults_) ok = ok || name == d;
     if (!ok) unused.push_back("-" + name);
   }
   PetscOptionsLeftRestore(nullptr, &n, &names, &values);
@@ -172,9 +205,11 @@ PpeStats PressureSolver::solve(const PpeSettings& s, Particles& P, long step) {
     st.reason = KSP_CONVERGED_RTOL;
     return st;
   }
-  // The number of unknowns changes from step to step: reset the KSP (keeps its type and
-  // options) before it takes the new operator.
-  check(KSPReset(ksp_), "KSPReset");
+  // The number of unknowns changes from step to step, and KSPReset does not clear every
+  // preconditioner's inner solvers (GAMG keeps its old sizes): take a fresh KSP, configured
+  // from the same defaults and options (cheap next to the AMG setup).
+  check(KSPDestroy(&ksp_), "KSPDestroy");
+  ksp_ = create_pressure_ksp(comm_);
   check(KSPSetOperators(ksp_, A_, A_), "KSPSetOperators");
   check(KSPSolve(ksp_, b_, x_), "KSPSolve");
   check(KSPGetConvergedReason(ksp_, &st.reason), "KSPGetConvergedReason");

@@ -48,8 +48,10 @@ TEST(Ppe, GamgAlsoConverges) {
   const CaseParams p = small_case("dambreak_2d.yaml", {"particles.spacing=0.008"});
   std::ostringstream log;
   Simulation sim(PETSC_COMM_WORLD, p, log);
-  sim.advance();
-  EXPECT_GT(sim.last_ppe().reason, 0);
+  for (int k = 0; k < 3; ++k) {  // the system size changes between steps
+    sim.advance();
+    EXPECT_GT(sim.last_ppe().reason, 0);
+  }
   PC pc;
   KSPGetPC(sim.pressure_solver().ksp(), &pc);
   PCType type;

@@ -63,6 +63,7 @@ class PressureSolver {
 
  private:
   MPI_Comm comm_;
+  std::vector<std::string> hypre_defaults_;  ///< BoomerAMG options mrmps inserted as defaults
   KSP ksp_ = nullptr;
   Mat A_ = nullptr;
   Vec x_ = nullptr, b_ = nullptr;
