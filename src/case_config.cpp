@@ -323,6 +323,9 @@ CaseParams read_case(const std::string& file, const std::vector<std::string>& ov
   p.gamma = c.get_double("ppe.gamma", 0.01);
   if (p.gamma < 0 || p.gamma > 1) c.fail("ppe.gamma", "must lie in [0, 1]");
   p.clamp_negative = c.get_bool("ppe.clamp_negative", true);
+  p.divergence_relaxation = c.get_double("ppe.divergence_relaxation", 0.5);
+  if (!(p.divergence_relaxation > 0 && p.divergence_relaxation <= 1))
+    c.fail("ppe.divergence_relaxation", "must lie in (0, 1]");
   p.collision = c.get_bool("collision.enabled", true);
   p.collision_distance = c.get_double("collision.distance", 0.85);
   p.collision_restitution = c.get_double("collision.restitution", 0.2);
@@ -339,6 +342,7 @@ CaseParams read_case(const std::string& file, const std::vector<std::string>& ov
   p.surface_pnd_low = c.get_double("free_surface.pnd_low", 0.80);
   p.surface_pnd_high = c.get_double("free_surface.pnd_high", 0.97);
   p.surface_alpha = c.get_double("free_surface.alpha", 0.9);
+  p.surface_wall_pnd = c.get_double("free_surface.wall_pnd", 0.97);
 
   p.initial_hydrostatic = c.get_bool("initial.hydrostatic", true);
   p.t_end = c.require_double("time.end");

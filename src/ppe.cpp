@@ -182,7 +182,7 @@ void PressureSolver::assemble(const MpsModel& m, const PpeSettings& s, const Par
     const bool isolated = !(diag > 0);
     vals[0] = isolated ? 1.0 : diag;
     // Eq 9 source: velocity divergence and PND deviation, times -m_i.
-    const double src = (1.0 - s.gamma) * m.rho / dt * div_v[i] -
+    const double src = s.divergence_relaxation * (1.0 - s.gamma) * m.rho / dt * div_v[i] -
                        s.gamma * m.rho / (dt * dt) * (P.number_density[i] - n0) / n0;
     b[k] = isolated ? 0.0 : -scale * src + dirichlet;
     x[k] = P.pressure[i];

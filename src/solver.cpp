@@ -40,8 +40,8 @@ Simulation::Simulation(MPI_Comm comm, const CaseParams& p, std::ostream& log)
   MPI_Comm_rank(comm_, &rank_);
   MPI_Comm_size(comm_, &nranks_);
   baseline_rss_kb_ = peak_rss_kb();
-  surface_ = SurfaceRule{p.surface_pnd_low, p.surface_pnd_high, p.surface_alpha};
-  ppe_settings_ = PpeSettings{p.gamma, p.clamp_negative, p.walls_unknown};
+  surface_ = SurfaceRule{p.surface_pnd_low, p.surface_pnd_high, p.surface_alpha, p.surface_wall_pnd};
+  ppe_settings_ = PpeSettings{p.gamma, p.clamp_negative, p.walls_unknown, p.divergence_relaxation};
   collision_ = CollisionSettings{p.collision, p.collision_distance, p.collision_restitution};
   l_min_ = p.spacing;
   for (const auto& b : p.fluid)

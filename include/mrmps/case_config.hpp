@@ -94,12 +94,14 @@ struct CaseParams {
   double collision_distance = 0.85;///< collision.distance (fraction of l0)
   double collision_restitution = 0.2; ///< collision.restitution
   bool clamp_negative = true;      ///< ppe.clamp_negative
+  double divergence_relaxation = 0.5; ///< ppe.divergence_relaxation (beta on the div V* term)
   bool walls_unknown = true;       ///< ppe.walls: "unknowns" (first layer in the PPE) or "extrapolated"
   bool gradient_min = true;        ///< ppe.gradient: "symmetric" (Eq 5, P_i + P_j) or "min" (P_j - P^_i)
   bool gradient_correction = false;///< ppe.gradient_correction: corrective matrix on the gradient
   double surface_pnd_low = 0.80;   ///< free_surface.pnd_low (n < low n0: surface)
   double surface_pnd_high = 0.97;  ///< free_surface.pnd_high (n >= high n0: interior)
   double surface_alpha = 0.9;      ///< free_surface.alpha (|F| > alpha |F|0)
+  double surface_wall_pnd = 0.97;  ///< free_surface.wall_pnd (walls: n < wall_pnd n0)
   bool initial_hydrostatic = true; ///< initial.hydrostatic: fluid boxes start at rho g depth
   double t_end = 0;                ///< time.end
   double dt_fixed = 0;             ///< time.dt (0: adaptive)

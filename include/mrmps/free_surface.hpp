@@ -12,6 +12,7 @@ struct SurfaceRule {
   double pnd_low = 0.80;   ///< n < pnd_low n0: surface
   double pnd_high = 0.97;  ///< n >= pnd_high n0: interior
   double alpha = 0.9;      ///< in between: surface if |F| > alpha |F|0 (Eq 15)
+  double wall_pnd = 0.97;  ///< wall particles: surface if n < wall_pnd n0 (no |F| test)
 };
 
 /// The asymmetry vector F_i of Eq 14 (with the size factor of Eq 19).
@@ -19,7 +20,7 @@ Vec3 surface_vector(const MpsModel& m, const Particles& P, const NeighborList& n
 
 /// Flag owned fluid, wall and body particles as free surface (P.free_surface), from their
 /// number density P.number_density and Eq 14. Wall particles use the PND rule alone
-/// (n < pnd_high n0). Dummies are never surface (not in the PPE).
+/// (n < wall_pnd n0). Dummies are never surface (not in the PPE).
 /// Returns the number of owned surface particles.
 std::size_t detect_free_surface(const MpsModel& m, const SurfaceRule& rule, Particles& P,
                                 const NeighborList& nl);

@@ -17,6 +17,7 @@ struct PpeSettings {
   double gamma = 0.01;          ///< weight of the PND term in Eq 9
   bool clamp_negative = true;   ///< P < 0 set to 0 after the solve
   bool walls_unknown = false;   ///< first wall layer in the PPE (dummies outside it)
+  double divergence_relaxation = 0.5;  ///< factor on the velocity-divergence term of Eq 9
 };
 
 /// Result of one pressure solve.
@@ -46,8 +47,8 @@ class PressureSolver {
   /// (offset by MPI_Exscan) and refresh P.ppe_row of the ghosts.
   PetscInt number_unknowns(Particles& P, const Domain& dom, bool walls_unknown);
   /// Assemble A = -m_i <lap>_i (Eq 7 / Eq 20 with lambda0, symmetric) over fluid unknowns and
-  /// the right-hand side b_i = -m_i [(1-gamma) rho/dt div V*_i - gamma rho/dt^2 (n_i - n0)/n0]
-  /// (Eq 9). Neighbours that are not unknowns are Dirichlet values: free-surface fluid (0)
+  /// the right-hand side b_i = -m_i [beta (1-gamma) rho/dt div V*_i - gamma rho/dt^2 (n_i - n0)/n0]
+  /// (Eq 9; beta = ppe.divergence_relaxation). Neighbours that are not unknowns are Dirichlet values: free-surface fluid (0)
   /// and solid particles (their extrapolated pressure, P.pressure), moved to the right side.
   void assemble(const MpsModel& m, const PpeSettings& s, const Particles& P, const NeighborList& nl,
                 const std::vector<double>& div_v, double dt);
