@@ -65,10 +65,11 @@ int main(int argc, char** argv) {
   int rank = 0;
   MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
   int status = 0;
-  if (case_file.empty() || case_file == "-h" || case_file == "--help") {
-    if (rank == 0) std::cerr << kUsage;
+  if (case_file.empty()) {  // no case, or -h / --help first
+    const bool help = argc > 1 && (std::string(argv[1]) == "-h" || std::string(argv[1]) == "--help");
+    if (rank == 0) (help ? std::cout : std::cerr) << kUsage;
     PetscFinalize();
-    return case_file.empty() ? 2 : 0;
+    return help ? 0 : 2;
   }
   try {
     const mrmps::CaseParams p = mrmps::read_case(case_file, overrides);

@@ -71,12 +71,9 @@ std::vector<std::string> PressureSolver::check_options() {
   // A 1-row-per-rank identity: KSPSetUp reads the options of the KSP and its PC.
   Mat A;
   Vec x, b;
-  PetscInt rank;
-  {
-    int r;
-    MPI_Comm_rank(comm_, &r);
-    rank = r;
-  }
+  int r;
+  MPI_Comm_rank(comm_, &r);
+  const PetscInt rank = r;
   check(MatCreateAIJ(comm_, 1, 1, PETSC_DETERMINE, PETSC_DETERMINE, 1, nullptr, 0, nullptr, &A), "MatCreateAIJ");
   check(MatSetValue(A, rank, rank, 1.0, INSERT_VALUES), "MatSetValue");
   check(MatAssemblyBegin(A, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");

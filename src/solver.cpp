@@ -153,8 +153,9 @@ void Simulation::advance() {
     dom_->exchange(P.velocity);
   }
 
-  // 3. PPE, Eq 9, with div V* (Eq 6). Solid particles enter the divergence with the velocity
-  // dt g of water held at rest: their hydrostatic support comes with their Dirichlet pressure.
+  // 3. PPE, Eq 9, with div V* (Eq 6). Solid particles are at rest (velocity 0), except with
+  // ppe.walls: extrapolated, where they enter with dt g, the velocity of water held at rest:
+  // there their Dirichlet pressure already carries the hydrostatic support.
   work3_ = P.velocity;
   for (std::size_t j = 0; j < P.size_all(); ++j)
     if (is_solid(P.kind[j])) work3_[j] = ppe_settings_.walls_unknown ? Vec3::Zero() : Vec3(dt * model_.gravity);
