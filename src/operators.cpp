@@ -15,7 +15,7 @@ MpsModel MpsModel::from_case(const CaseParams& p) {
   m.gravity = p.gravity;
   m.re_factor = p.re_factor;
   m.re_lap_factor = p.re_lap_factor;
-  m.gradient_min = p.gradient_min;
+  m.gradient_form = p.gradient_form;
   m.gradient_correction = p.gradient_correction;
   m.at_re = lattice_constants(p.dim, p.re_factor);
   m.at_lap = lattice_constants(p.dim, p.re_lap_factor);
@@ -80,13 +80,13 @@ void pressure_gradient(const MpsModel& m, const Particles& P, const NeighborList
   const double c = m.dim / m.at_re.n0;
   for (std::size_t i = 0; i < P.n_owned; ++i) {
     double p_hat = p[i];  // P^_i: the smallest pressure around i (Koshizuka et al. 1998)
-    if (m.gradient_min)
+    if (m.gradient_form == 1)
       for_each_neighbor(m, P, nl, i, m.re_factor,
                         [&](int32_t j, const Pair&, double, double) { p_hat = std::min(p_hat, p[j]); });
     Vec3 s = Vec3::Zero();
     Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
     for_each_neighbor(m, P, nl, i, m.re_factor, [&](int32_t j, const Pair& q, double W, double A) {
-      const double pair = m.gradient_min ? p[j] - p_hat : p[j] + p[i];
+      const double pair = m.gradient_form == 0 ? p[j] + p[i] : p[j] - (m.gradient_form == 1 ? p_hat : p[i]);
       s += pair / (q.dist * q.dist) * W * A * q.r;
       if (m.gradient_correction) M += (c * W * A / (q.dist * q.dist)) * (q.r * q.r.transpose());
     });

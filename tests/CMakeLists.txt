@@ -13,7 +13,8 @@ set(MPI_TEST_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI
 set(MPIRUN ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG})
 set(MPIRUN_PRE ${MPIEXEC_PREFLAGS} --oversubscribe --bind-to none)
 
-add_executable(unit_tests test_main.cpp test_operators.cpp test_free_surface.cpp test_case_config.cpp)
+add_executable(unit_tests test_main.cpp test_operators.cpp test_free_surface.cpp test_case_config.cpp
+               test_collision.cpp)
 target_link_libraries(unit_tests PRIVATE mrmps_core GTest::gtest)
 add_test(NAME unit_tests COMMAND unit_tests)
 set_tests_properties(unit_tests PROPERTIES ENVIRONMENT "${MPI_TEST_ENV}"

@@ -96,7 +96,7 @@ struct CaseParams {
   bool clamp_negative = true;      ///< ppe.clamp_negative
   double divergence_relaxation = 0.5; ///< ppe.divergence_relaxation (beta on the div V* term)
   bool walls_unknown = true;       ///< ppe.walls: "unknowns" (first layer in the PPE) or "extrapolated"
-  bool gradient_min = true;        ///< ppe.gradient: "symmetric" (Eq 5, P_i + P_j) or "min" (P_j - P^_i)
+  int gradient_form = 1;           ///< ppe.gradient: 0 "symmetric" (Eq 5, P_i + P_j), 1 "min" (P_j - P^_i), 2 "difference" (P_j - P_i)
   bool gradient_correction = false;///< ppe.gradient_correction: corrective matrix on the gradient
   double surface_pnd_low = 0.80;   ///< free_surface.pnd_low (n < low n0: surface)
   double surface_pnd_high = 0.97;  ///< free_surface.pnd_high (n >= high n0: interior)

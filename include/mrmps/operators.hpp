@@ -19,7 +19,9 @@ struct MpsModel {
   double rho = 1000, nu = 0;
   Vec3 gravity = Vec3::Zero();
   double re_factor = 2.1, re_lap_factor = 4.0;
-  bool gradient_min = false;         ///< P_j - P^_i (Koshizuka et al. 1998) instead of P_i + P_j
+  /// Pair pressure of the gradient: 0 P_i + P_j (Eq 5), 1 P_j - P^_i (Koshizuka et al. 1998),
+  /// 2 P_j - P_i (consistent for linear fields with the correction, no repulsion).
+  int gradient_form = 1;
   bool gradient_correction = false;  ///< multiply the gradient by [D/n0 sum r r^T W / r^2]^-1
   LatticeConstants at_re;   ///< n0, |F|0 for PND, gradient, divergence, surface
   LatticeConstants at_lap;  ///< n0 and lambda0/l0^2 for the Laplacian

@@ -1,0 +1,66 @@
+/// Collision model and gradient forms: physical properties on small particle sets.
+#include <gtest/gtest.h>
+
+#include "lattice.hpp"
+#include "mrmps/collision.hpp"
+
+using namespace mrmps;
+
+TEST(Collision, ApproachingPairLosesNormalVelocityAndKeepsMomentum) {
+  const double l0 = 0.01;
+  const MpsModel m = test::model(2, 2.1, 4.0);
+  Particles P;
+  P.push_back(Vec3(0, 0, 0), Vec3(1.0, 0.3, 0), 0, kFluid, l0, 0);
+  P.push_back(Vec3(0.8 * l0, 0, 0), Vec3(-0.5, 0.1, 0), 0, kFluid, l0, 1);  // closer than 0.85 l0
+  P.n_owned = 2;
+  NeighborList nl;
+  build_neighbor_list(P, test::grid_for(2, 2, l0, m.re_lap(l0)), m.re_lap_factor, nl);
+  const Vec3 momentum = P.velocity[0] + P.velocity[1];
+  std::vector<Vec3> work;
+  const CollisionSettings c{true, 0.85, 0.2};
+  EXPECT_EQ(apply_collisions(m, c, P, nl, work), 2u);
+  EXPECT_NEAR((P.velocity[0] + P.velocity[1] - momentum).norm(), 0.0, 1e-15);  // equal masses
+  // Relative normal velocity -1.5 (closing) becomes +0.2 * 1.5 (separating); tangential kept.
+  EXPECT_NEAR(P.velocity[1][0] - P.velocity[0][0], 0.2 * 1.5, 1e-14);
+  EXPECT_DOUBLE_EQ(P.velocity[0][1], 0.3);
+  EXPECT_DOUBLE_EQ(P.velocity[1][1], 0.1);
+}
+
+TEST(Collision, SeparatingOrDistantPairsAreUntouched) {
+  const double l0 = 0.01;
+  const MpsModel m = test::model(2, 2.1, 4.0);
+  Particles P;
+  P.push_back(Vec3(0, 0, 0), Vec3(-1.0, 0, 0), 0, kFluid, l0, 0);       // moving apart
+  P.push_back(Vec3(0.8 * l0, 0, 0), Vec3(1.0, 0, 0), 0, kFluid, l0, 1);
+  P.push_back(Vec3(0.0, 3 * l0, 0), Vec3(0, -1.0, 0), 0, kFluid, l0, 2);  // approaching, far
+  P.push_back(Vec3(0.0, 4 * l0, 0), Vec3(0, 1.0, 0), 0, kFluid, l0, 3);
+  P.n_owned = 4;
+  NeighborList nl;
+  build_neighbor_list(P, test::grid_for(2, 5, l0, m.re_lap(l0)), m.re_lap_factor, nl);
+  std::vector<Vec3> work;
+  EXPECT_EQ(apply_collisions(m, CollisionSettings{true, 0.85, 0.2}, P, nl, work), 0u);
+}
+
+TEST(Gradient, CorrectedFormsAreExactForLinearFieldOnPerturbedLattice) {
+  // With the corrective matrix, P_j - P_i is exact for a linear field on any arrangement.
+  const double l0 = 0.01;
+  const int n = 20;
+  MpsModel m = test::model(2, 2.1, 4.0);
+  m.gradient_form = 2;
+  m.gradient_correction = true;
+  Particles P = test::lattice(2, n, l0, 0.1);
+  NeighborList nl;
+  build_neighbor_list(P, test::grid_for(2, n, l0, m.re_lap(l0)), m.re_lap_factor, nl);
+  const Vec3 a(1200.0, -9810.0, 0);
+  std::vector<double> p(P.size_all());
+  for (std::size_t i = 0; i < P.size_all(); ++i) p[i] = 5000 + a.dot(P.position[i]);
+  std::vector<Vec3> g;
+  pressure_gradient(m, P, nl, p, g);
+  double worst = 0;
+  for (std::size_t i = 0; i < P.n_owned; ++i) {
+    const Vec3& x = P.position[i];
+    if (x[0] < 5 * l0 || x[0] > (n - 6) * l0 || x[1] < 5 * l0 || x[1] > (n - 6) * l0) continue;
+    worst = std::max(worst, (g[i] - a).norm() / a.norm());
+  }
+  EXPECT_LT(worst, 1e-10);
+}
