@@ -337,7 +337,9 @@ CaseParams read_case(const std::string& file, const std::vector<std::string>& ov
   const std::string grad = c.get_string("ppe.gradient", "min");
   if (grad != "symmetric" && grad != "min" && grad != "difference")
     c.fail("ppe.gradient", "must be 'symmetric', 'min' or 'difference'");
-  p.gradient_form = grad == "symmetric" ? 0 : grad == "min" ? 1 : 2;
+  p.gradient_form = grad == "symmetric" ? GradientForm::kSymmetric
+                    : grad == "min"     ? GradientForm::kMin
+                                        : GradientForm::kDifference;
   p.gradient_correction = c.get_bool("ppe.gradient_correction", false);
 
   p.surface_pnd_low = c.get_double("free_surface.pnd_low", 0.80);

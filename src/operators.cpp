@@ -80,13 +80,15 @@ void pressure_gradient(const MpsModel& m, const Particles& P, const NeighborList
   const double c = m.dim / m.at_re.n0;
   for (std::size_t i = 0; i < P.n_owned; ++i) {
     double p_hat = p[i];  // P^_i: the smallest pressure around i (Koshizuka et al. 1998)
-    if (m.gradient_form == 1)
+    if (m.gradient_form == GradientForm::kMin)
       for_each_neighbor(m, P, nl, i, m.re_factor,
                         [&](int32_t j, const Pair&, double, double) { p_hat = std::min(p_hat, p[j]); });
     Vec3 s = Vec3::Zero();
     Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
     for_each_neighbor(m, P, nl, i, m.re_factor, [&](int32_t j, const Pair& q, double W, double A) {
-      const double pair = m.gradient_form == 0 ? p[j] + p[i] : p[j] - (m.gradient_form == 1 ? p_hat : p[i]);
+      const double pair = m.gradient_form == GradientForm::kSymmetric ? p[j] + p[i]
+                          : m.gradient_form == GradientForm::kMin     ? p[j] - p_hat
+                                                                      : p[j] - p[i];
       s += pair / (q.dist * q.dist) * W * A * q.r;
       if (m.gradient_correction) M += (c * W * A / (q.dist * q.dist)) * (q.r * q.r.transpose());
     });

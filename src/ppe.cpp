@@ -112,10 +112,10 @@ std::vector<std::string> PressureSolver::check_options() {
 }
 
 PetscInt PressureSolver::number_unknowns(Particles& P, const Domain& dom, bool walls_unknown) {
-  walls_unknown_ = walls_unknown;
   row_particle_.clear();
   for (std::size_t i = 0; i < P.n_owned; ++i)
-    if (is_unknown_kind(P.kind[i], walls_unknown_) && !P.free_surface[i]) row_particle_.push_back(static_cast<int32_t>(i));
+    if (is_unknown_kind(P.kind[i], walls_unknown) && !P.free_surface[i])
+      row_particle_.push_back(static_cast<int32_t>(i));
   long long n = static_cast<long long>(row_particle_.size()), offset = 0, total = 0;
   MPI_Exscan(&n, &offset, 1, MPI_LONG_LONG, MPI_SUM, comm_);
   if (dom.rank() == 0) offset = 0;
@@ -165,13 +165,13 @@ void PressureSolver::assemble(const MpsModel& m, const PpeSettings& s, const Par
     vals.assign(1, 0.0);
     double diag = 0, dirichlet = 0;
     for_each_neighbor(m, P, nl, i, m.re_lap_factor, [&](int32_t j, const Pair&, double W, double) {
-      if (walls_unknown_ && P.kind[j] == kDummy) return;  // dummies are not in the PPE
+      if (s.walls_unknown && P.kind[j] == kDummy) return;  // dummies are not in the PPE
       const double a = scale * laplacian_coefficient(m, Li, P.size[j], W);
       diag += a;
       if (P.ppe_row[j] >= 0) {
         cols.push_back(P.ppe_row[j]);
         vals.push_back(-a);
-      } else if (is_solid(P.kind[j]) && !walls_unknown_) {
+      } else if (is_solid(P.kind[j]) && !s.walls_unknown) {
         dirichlet += a * P.pressure[j];  // known solid pressure; free surface adds 0
       }
     });

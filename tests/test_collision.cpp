@@ -46,7 +46,7 @@ TEST(Gradient, CorrectedFormsAreExactForLinearFieldOnPerturbedLattice) {
   const double l0 = 0.01;
   const int n = 20;
   MpsModel m = test::model(2, 2.1, 4.0);
-  m.gradient_form = 2;
+  m.gradient_form = GradientForm::kDifference;
   m.gradient_correction = true;
   Particles P = test::lattice(2, n, l0, 0.1);
   NeighborList nl;

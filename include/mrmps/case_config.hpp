@@ -66,6 +66,10 @@ class Config {
   std::map<std::string, std::string> resolved_;
 };
 
+/// Pair pressure of the gradient (case key ppe.gradient): Eq 5's P_i + P_j, Koshizuka et
+/// al. (1998)'s P_j - P^_i, or P_j - P_i (consistent for linear fields with the correction).
+enum class GradientForm { kSymmetric, kMin, kDifference };
+
 /// An axis-aligned box.
 struct Box {
   Vec3 min = Vec3::Zero(), max = Vec3::Zero();
@@ -96,7 +100,7 @@ struct CaseParams {
   bool clamp_negative = true;      ///< ppe.clamp_negative
   double divergence_relaxation = 0.5; ///< ppe.divergence_relaxation (beta on the div V* term)
   bool walls_unknown = true;       ///< ppe.walls: "unknowns" (first layer in the PPE) or "extrapolated"
-  int gradient_form = 1;           ///< ppe.gradient: 0 "symmetric" (Eq 5, P_i + P_j), 1 "min" (P_j - P^_i), 2 "difference" (P_j - P_i)
+  GradientForm gradient_form = GradientForm::kMin;  ///< ppe.gradient: symmetric | min | difference
   bool gradient_correction = false;///< ppe.gradient_correction: corrective matrix on the gradient
   double surface_pnd_low = 0.80;   ///< free_surface.pnd_low (n < low n0: surface)
   double surface_pnd_high = 0.97;  ///< free_surface.pnd_high (n >= high n0: interior)

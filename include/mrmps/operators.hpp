@@ -19,9 +19,7 @@ struct MpsModel {
   double rho = 1000, nu = 0;
   Vec3 gravity = Vec3::Zero();
   double re_factor = 2.1, re_lap_factor = 4.0;
-  /// Pair pressure of the gradient: 0 P_i + P_j (Eq 5), 1 P_j - P^_i (Koshizuka et al. 1998),
-  /// 2 P_j - P_i (consistent for linear fields with the correction, no repulsion).
-  int gradient_form = 1;
+  GradientForm gradient_form = GradientForm::kMin;  ///< pair pressure of pressure_gradient
   bool gradient_correction = false;  ///< multiply the gradient by [D/n0 sum r r^T W / r^2]^-1
   LatticeConstants at_re;   ///< n0, |F|0 for PND, gradient, divergence, surface
   LatticeConstants at_lap;  ///< n0 and lambda0/l0^2 for the Laplacian
@@ -96,7 +94,8 @@ namespace mrmps {
 /// Wall boundary (docs/numerics.md): wall and dummy particles take the kernel-weighted mean
 /// of their fluid neighbours' pressure continued hydrostatically,
 /// P_s = sum_f W_sf (P_f + rho g.(r_s - r_f)) / sum_f W_sf (0 with no fluid neighbour),
-/// with W at the Laplacian radius. They enter Eq 5 with it, and the next PPE as Dirichlet values.
+/// with W at the Laplacian radius (ppe.walls: extrapolated). They enter Eq 5 with it, and the
+/// next PPE as Dirichlet values.
 void extrapolate_solid_pressure(const MpsModel& m, Particles& P, const NeighborList& nl);
 
 /// ppe.walls: unknowns: dummies take their nearest wall particle's pressure plus the

@@ -16,7 +16,7 @@ namespace mrmps {
 struct PpeSettings {
   double gamma = 0.01;          ///< weight of the PND term in Eq 9
   bool clamp_negative = true;   ///< P < 0 set to 0 after the solve
-  bool walls_unknown = false;   ///< first wall layer in the PPE (dummies outside it)
+  bool walls_unknown = true;    ///< first wall layer in the PPE (dummies outside it)
   double divergence_relaxation = 0.5;  ///< factor on the velocity-divergence term of Eq 9
 };
 
@@ -43,13 +43,14 @@ class PressureSolver {
   PressureSolver(const PressureSolver&) = delete;
   PressureSolver& operator=(const PressureSolver&) = delete;
 
-  /// Number the unknowns (owned, in the PPE, not free surface) with global rows
-  /// (offset by MPI_Exscan) and refresh P.ppe_row of the ghosts.
+  /// Number the unknowns (owned fluid, and wall particles when `walls_unknown`, that are not
+  /// free surface) with global rows (offset by MPI_Exscan) and refresh P.ppe_row of the ghosts.
+  /// `walls_unknown` must be the PpeSettings::walls_unknown later given to assemble.
   PetscInt number_unknowns(Particles& P, const Domain& dom, bool walls_unknown);
-  /// Assemble A = -m_i <lap>_i (Eq 7 / Eq 20 with lambda0, symmetric) over fluid unknowns and
-  /// the right-hand side b_i = -m_i [beta (1-gamma) rho/dt div V*_i - gamma rho/dt^2 (n_i - n0)/n0]
-  /// (Eq 9; beta = ppe.divergence_relaxation). Neighbours that are not unknowns are Dirichlet values: free-surface fluid (0)
-  /// and solid particles (their extrapolated pressure, P.pressure), moved to the right side.
+  /// Assemble A = -m_i <lap>_i (Eq 7 / Eq 20 with lambda0, symmetric) over the unknowns and
+  /// b_i = -m_i [beta (1-gamma) rho/dt div V*_i - gamma rho/dt^2 (n_i - n0)/n0] (Eq 9;
+  /// beta = ppe.divergence_relaxation). Free-surface neighbours are Dirichlet 0; dummies are
+  /// left out; with walls extrapolated, solid neighbours are Dirichlet values (P.pressure).
   void assemble(const MpsModel& m, const PpeSettings& s, const Particles& P, const NeighborList& nl,
                 const std::vector<double>& div_v, double dt);
   /// Solve from the previous pressure as initial guess; writes P.pressure of owned particles
@@ -70,7 +71,6 @@ class PressureSolver {
   Vec x_ = nullptr, b_ = nullptr;
   PetscInt row_begin_ = 0, n_local_ = 0, n_global_ = 0;
   std::vector<int32_t> row_particle_;  ///< local row -> owned particle index
-  bool walls_unknown_ = false;
 };
 
 }  // namespace mrmps
