@@ -2,6 +2,8 @@
 /// Case reading: YAML tree, overrides, typed look-ups, validation (before any work).
 #include "mrmps/case_config.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -273,7 +275,60 @@ void require_positive(Config& c, const std::string& path, double v) {
   if (!(v > 0)) c.fail(path, "must be positive, got " + num(v));
 }
 
+/// True when x / unit is an integer (to a relative 1e-6 of unit).
+bool is_multiple(double x, double unit) { return std::abs(x / unit - std::round(x / unit)) < 1e-6; }
+
+/// Resolution zones (method notes 6): every spacing a multiple of the finest and a divisor
+/// of the coarsest, the tank a multiple of every spacing, zone faces on the coarsest lattice.
+void read_zones(Config& c, CaseParams& p) {
+  const std::size_t nz = c.count("resolution.zones");
+  for (std::size_t i = 0; i < nz; ++i) {
+    const std::string path = "resolution.zones." + std::to_string(i);
+    Zone z;
+    z.box = read_box(c, path, p.dim);
+    z.spacing = c.require_double(path + ".spacing");
+    require_positive(c, path + ".spacing", z.spacing);
+    p.zones.push_back(z);
+  }
+  const std::vector<double> lv = p.levels();
+  const double fine = lv.front(), coarse = lv.back();
+  auto key_of = [&](double L) {
+    for (std::size_t i = 0; i < p.zones.size(); ++i)
+      if (p.zones[i].spacing == L) return "resolution.zones." + std::to_string(i) + ".spacing";
+    return std::string("particles.spacing");
+  };
+  for (double L : lv)
+    if (!is_multiple(L, fine))
+      c.fail(key_of(L), "spacing " + num(L) + " is not an integer multiple of the finest spacing " + num(fine));
+  for (double L : lv) {
+    if (!is_multiple(coarse, L))
+      c.fail(key_of(L), "spacing " + num(L) + " does not divide the coarsest spacing " + num(coarse));
+    for (int d = 0; d < p.dim; ++d)
+      if (!is_multiple(p.tank.max[d] - p.tank.min[d], L))
+        c.fail("geometry.tank", "the tank size " + num(p.tank.max[d] - p.tank.min[d]) + " along axis " +
+                                    std::to_string(d) + " is not a multiple of the spacing " + num(L) + " (" +
+                                    key_of(L) + ")");
+  }
+  for (std::size_t i = 0; i < p.zones.size(); ++i)
+    for (const char* face : {"min", "max"})
+      for (int d = 0; d < p.dim; ++d) {
+        const double x = (std::string(face) == "min" ? p.zones[i].box.min : p.zones[i].box.max)[d];
+        if (!is_multiple(x - p.tank.min[d], coarse))
+          c.fail("resolution.zones." + std::to_string(i) + "." + face,
+                 "zone face " + num(x) + " along axis " + std::to_string(d) +
+                     " does not lie on the coarsest lattice (tank min + k * " + num(coarse) + ")");
+      }
+}
+
 }  // namespace
+
+std::vector<double> CaseParams::levels() const {
+  std::vector<double> lv{spacing};
+  for (const auto& z : zones) lv.push_back(z.spacing);
+  std::sort(lv.begin(), lv.end());
+  lv.erase(std::unique(lv.begin(), lv.end()), lv.end());
+  return lv;
+}
 
 CaseParams read_case(const std::string& file, const std::vector<std::string>& overrides) {
   Config c(file, overrides);
@@ -319,9 +374,12 @@ CaseParams read_case(const std::string& file, const std::vector<std::string>& ov
   const std::size_t no = c.count("geometry.obstacles");
   for (std::size_t i = 0; i < no; ++i)
     p.obstacles.push_back(read_box(c, "geometry.obstacles." + std::to_string(i), D));
+  read_zones(c, p);
 
   p.gamma = c.get_double("ppe.gamma", 0.01);
   if (p.gamma < 0 || p.gamma > 1) c.fail("ppe.gamma", "must lie in [0, 1]");
+  p.gamma_interface = c.get_double("ppe.gamma_interface", 0.001);
+  if (p.gamma_interface < 0 || p.gamma_interface > 1) c.fail("ppe.gamma_interface", "must lie in [0, 1]");
   p.clamp_negative = c.get_bool("ppe.clamp_negative", true);
   p.divergence_relaxation = c.get_double("ppe.divergence_relaxation", 0.5);
   if (!(p.divergence_relaxation > 0 && p.divergence_relaxation <= 1))

@@ -2,20 +2,31 @@
 /// Lattice generation of tank walls (1 wall + dummy layers), obstacles and fluid.
 #include "mrmps/geometry.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
 namespace mrmps {
 namespace {
 
+/// The particle lattice of one resolution level: points at tank.min + (i + 1/2) L.
 struct Lattice {
   const CaseParams& p;
+  double L;                        ///< spacing of this level
   std::array<long, 3> n{1, 1, 1};  ///< interior points per axis
 
   Vec3 position(const std::array<long, 3>& i) const {
     Vec3 x = Vec3::Zero();
-    for (int d = 0; d < p.dim; ++d) x[d] = p.tank.min[d] + (i[d] + 0.5) * p.spacing;
+    for (int d = 0; d < p.dim; ++d) x[d] = p.tank.min[d] + (i[d] + 0.5) * L;
     return x;
+  }
+  /// True when the point belongs to this level: the zone of the point (a wall point: of its
+  /// projection on the tank interior, so walls take the size of the zone beside them).
+  bool owns(const Vec3& x) const {
+    Vec3 key = x;
+    const double eps = 1e-9 * L;
+    for (int d = 0; d < p.dim; ++d) key[d] = std::clamp(x[d], p.tank.min[d] + eps, p.tank.max[d] - eps);
+    return p.spacing_at(key) == L;
   }
   bool in_obstacle(const Vec3& x) const {
     for (const auto& b : p.obstacles)
@@ -56,44 +67,64 @@ void for_each_point(const std::array<long, 3>& lo, const std::array<long, 3>& hi
       for (long k = lo[2]; k <= hi[2]; ++k) f(std::array<long, 3>{i, j, k});
 }
 
-}  // namespace
-
-Particles generate_particles(const CaseParams& p) {
-  Lattice lat{p};
+Lattice make_lattice(const CaseParams& p, double L) {
+  Lattice lat{p, L};
   for (int d = 0; d < p.dim; ++d) {
-    const double cells = (p.tank.max[d] - p.tank.min[d]) / p.spacing;
+    const double cells = (p.tank.max[d] - p.tank.min[d]) / L;
     lat.n[d] = std::lround(cells);
     if (std::abs(cells - lat.n[d]) > 1e-6 || lat.n[d] < 1)
       throw CaseError("case file '" + p.case_file + "': key 'geometry.tank': the tank size " +
-                      std::to_string(p.tank.max[d] - p.tank.min[d]) + " along axis " +
-                      std::to_string(d) + " is not a multiple of particles.spacing");
+                      std::to_string(p.tank.max[d] - p.tank.min[d]) + " along axis " + std::to_string(d) +
+                      " is not a multiple of the spacing " + std::to_string(L));
   }
-  const long L = p.wall_layers;
+  return lat;
+}
+
+/// Wall and dummy particles of one level: Chebyshev layers 1..wall_layers around the open
+/// points of its lattice (tank walls and obstacles), where the level owns the point.
+void add_solids(const Lattice& lat, Particles& P, int64_t& next_id) {
+  const CaseParams& p = lat.p;
+  const long nl = p.wall_layers;
   std::array<long, 3> lo{0, 0, 0}, hi{0, 0, 0};
   for (int d = 0; d < p.dim; ++d) {
-    lo[d] = -L;
-    hi[d] = d == p.vertical() ? lat.n[d] - 1 : lat.n[d] + L - 1;
+    lo[d] = -nl;
+    hi[d] = d == p.vertical() ? lat.n[d] - 1 : lat.n[d] + nl - 1;
   }
-  // Obstacles may reach above the tank interior only up to its top; their points are
-  // inside the generated range because obstacles lie inside the tank.
-  Particles P;
-  const Vec3 zero = Vec3::Zero();
-  int64_t next_id = 0;
+  // Obstacles lie inside the tank, so their points are inside the generated range.
   for_each_point(lo, hi, [&](const std::array<long, 3>& i) {
     const int layer = lat.layer(i);
-    if (layer == 0 || layer > L) return;
-    P.push_back(lat.position(i), zero, 0.0, layer == 1 ? kWall : kDummy, p.spacing, next_id++);
+    if (layer == 0 || layer > nl) return;
+    const Vec3 x = lat.position(i);
+    if (lat.owns(x)) P.push_back(x, Vec3::Zero(), 0.0, layer == 1 ? kWall : kDummy, lat.L, next_id++);
   });
+}
+
+/// Fluid particles of one level: open lattice points inside a fluid box and the level's zones.
+void add_fluid(const Lattice& lat, Particles& P, int64_t& next_id) {
+  const CaseParams& p = lat.p;
   for_each_point({0, 0, 0}, {lat.n[0] - 1, lat.n[1] - 1, p.dim == 3 ? lat.n[2] - 1 : 0},
                  [&](const std::array<long, 3>& i) {
                    if (!lat.open(i)) return;
                    const Vec3 x = lat.position(i);
+                   if (!lat.owns(x)) return;
                    for (const auto& b : p.fluid)
                      if (b.contains(x)) {
-                       P.push_back(x, zero, 0.0, kFluid, p.spacing, next_id++);
+                       P.push_back(x, Vec3::Zero(), 0.0, kFluid, lat.L, next_id++);
                        return;
                      }
                  });
+}
+
+}  // namespace
+
+Particles generate_particles(const CaseParams& p) {
+  // One lattice per resolution level (method notes 6); ids: all solids first, then fluid.
+  std::vector<Lattice> lattices;
+  for (double L : p.levels()) lattices.push_back(make_lattice(p, L));
+  Particles P;
+  int64_t next_id = 0;
+  for (const auto& lat : lattices) add_solids(lat, P, next_id);
+  for (const auto& lat : lattices) add_fluid(lat, P, next_id);
   P.n_owned = P.size_all();
   return P;
 }

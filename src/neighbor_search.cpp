@@ -1,47 +1,90 @@
 /// @file neighbor_search.cpp
-/// Cell-list neighbour search (counting sort of all particles into background cells).
+/// Cell-list neighbour search with one bucket list per resolution level (method notes 6):
+/// cells have the side of the finest pair radius, and particle i looks at level b only
+/// within the reach of the pair radius (Eqs 16-17) of its own level and b. A fine particle
+/// therefore visits the 3^D fine cells for fine neighbours, and a few more cells for the
+/// sparse coarse ones, instead of the coarsest radius for all.
 #include "mrmps/neighbor_search.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "mrmps/kernel.hpp"
 
 namespace mrmps {
+namespace {
+
+/// Index of size L in `levels`, appending it when new (a few levels: a linear scan).
+int level_of(std::vector<double>& levels, double L) {
+  for (std::size_t k = 0; k < levels.size(); ++k)
+    if (levels[k] == L) return static_cast<int>(k);
+  levels.push_back(L);
+  return static_cast<int>(levels.size()) - 1;
+}
+
+}  // namespace
 
 void build_neighbor_list(const Particles& P, const CellGrid& grid, double radius_factor,
                          NeighborList& out) {
   const std::size_t n_all = P.size_all(), n = P.n_owned;
   const long nc = grid.count();
-  // Bucket every particle (owned and ghost) by cell.
+  // Level and cell of every particle (owned and ghost).
+  std::vector<double> levels;
+  std::vector<int> level(n_all);
   std::vector<long> cell(n_all);
-  std::vector<std::size_t> start(nc + 1, 0);
   for (std::size_t i = 0; i < n_all; ++i) {
+    level[i] = level_of(levels, P.size[i]);
     cell[i] = grid.cell_of(P.position[i]);
-    if (cell[i] >= 0) ++start[cell[i] + 1];
   }
-  for (long c = 0; c < nc; ++c) start[c + 1] += start[c];
-  std::vector<int32_t> bucket(start[nc]);
+  const long nlev = static_cast<long>(levels.size());
+  // Buckets by (level, cell): counting sort.
+  std::vector<std::size_t> start(nlev * nc + 1, 0);
+  for (std::size_t i = 0; i < n_all; ++i)
+    if (cell[i] >= 0) ++start[level[i] * nc + cell[i] + 1];
+  for (long c = 0; c < nlev * nc; ++c) start[c + 1] += start[c];
+  std::vector<int32_t> bucket(start[nlev * nc]);
   {
     std::vector<std::size_t> fill(start.begin(), start.end() - 1);
     for (std::size_t i = 0; i < n_all; ++i)
-      if (cell[i] >= 0) bucket[fill[cell[i]]++] = static_cast<int32_t>(i);
+      if (cell[i] >= 0) bucket[fill[level[i] * nc + cell[i]]++] = static_cast<int32_t>(i);
   }
+  // Reach in cells of the pair radius of levels (a, b).
+  std::vector<long> reach(nlev * nlev);
+  for (long a = 0; a < nlev; ++a)
+    for (long b = 0; b < nlev; ++b)
+      reach[a * nlev + b] = static_cast<long>(
+          std::ceil(pair_radius(radius_factor * levels[a], radius_factor * levels[b]) / grid.h - 1e-12));
+
   out.offset.assign(n + 1, 0);
   out.index.clear();
   out.index.reserve(n * 48);
-  std::vector<long> st;
+  out.visited = 0;
   std::vector<int32_t> found;
+  const int dz = grid.dim == 3 ? 1 : 0;
   for (std::size_t i = 0; i < n; ++i) {
     found.clear();
     const double re_i = radius_factor * P.size[i];
-    grid.stencil(cell[i], st);
-    for (long c : st)
-      for (std::size_t k = start[c]; k < start[c + 1]; ++k) {
-        const int32_t j = bucket[k];
-        if (static_cast<std::size_t>(j) == i) continue;
-        const double re = pair_radius(re_i, radius_factor * P.size[j]);
-        if ((P.position[j] - P.position[i]).squaredNorm() < re * re) found.push_back(j);
+    const auto ci = grid.coords(cell[i]);
+    for (long b = 0; b < nlev; ++b) {
+      const long R = reach[level[i] * nlev + b];
+      const double re = pair_radius(re_i, radius_factor * levels[b]);
+      std::array<long, 3> lo, hi;
+      for (int d = 0; d < 3; ++d) {
+        const long r = d < 2 || dz ? R : 0;
+        lo[d] = std::max(0L, ci[d] - r);
+        hi[d] = std::min(grid.n[d] - 1, ci[d] + r);
       }
+      for (long z = lo[2]; z <= hi[2]; ++z)
+        for (long y = lo[1]; y <= hi[1]; ++y) {
+          const long row = b * nc + grid.index({lo[0], y, z});
+          for (std::size_t k = start[row]; k < start[row + hi[0] - lo[0] + 1]; ++k) {
+            const int32_t j = bucket[k];
+            ++out.visited;
+            if (static_cast<std::size_t>(j) == i) continue;
+            if ((P.position[j] - P.position[i]).squaredNorm() < re * re) found.push_back(j);
+          }
+        }
+    }
     std::sort(found.begin(), found.end(), [&](int32_t a, int32_t b) { return P.id[a] < P.id[b]; });
     out.index.insert(out.index.end(), found.begin(), found.end());
     out.offset[i + 1] = out.index.size();

@@ -164,7 +164,9 @@ void PressureSolver::assemble(const MpsModel& m, const PpeSettings& s, const Par
     cols.assign(1, row_begin_ + k);
     vals.assign(1, 0.0);
     double diag = 0, dirichlet = 0;
+    bool interface = false;  // a neighbour of another size: gamma_interface (section 2.2)
     for_each_neighbor(m, P, nl, i, m.re_lap_factor, [&](int32_t j, const Pair&, double W, double) {
+      interface = interface || P.size[j] != Li;
       if (s.walls_unknown && P.kind[j] == kDummy) return;  // dummies are not in the PPE
       const double a = scale * laplacian_coefficient(m, Li, P.size[j], W);
       diag += a;
@@ -179,8 +181,9 @@ void PressureSolver::assemble(const MpsModel& m, const PpeSettings& s, const Par
     const bool isolated = !(diag > 0);
     vals[0] = isolated ? 1.0 : diag;
     // Eq 9 source: velocity divergence and PND deviation, times -m_i.
-    const double src = s.divergence_relaxation * (1.0 - s.gamma) * m.rho / dt * div_v[i] -
-                       s.gamma * m.rho / (dt * dt) * (P.number_density[i] - n0) / n0;
+    const double gamma = interface ? s.gamma_interface : s.gamma;
+    const double src = s.divergence_relaxation * (1.0 - gamma) * m.rho / dt * div_v[i] -
+                       gamma * m.rho / (dt * dt) * (P.number_density[i] - n0) / n0;
     b[k] = isolated ? 0.0 : -scale * src + dirichlet;
     x[k] = P.pressure[i];
     const PetscInt row = row_begin_ + k;

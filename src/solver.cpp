@@ -23,8 +23,8 @@ double peak_rss_kb() {
 CellGrid case_cell_grid(const CaseParams& p) {
   CellGrid g;
   g.dim = p.dim;
-  g.h = p.re_lap_factor * p.spacing;  // largest pair radius (single resolution)
-  const double pad = (p.wall_layers + 1) * p.spacing;
+  g.h = p.re_lap_factor * p.coarsest();  // largest pair radius: halo of one cell is enough
+  const double pad = (p.wall_layers + 1) * p.coarsest();
   for (int d = 0; d < p.dim; ++d) {
     const double lo = p.tank.min[d] - pad;
     double hi = p.tank.max[d] + pad;
@@ -35,15 +35,24 @@ CellGrid case_cell_grid(const CaseParams& p) {
   return g;
 }
 
+CellGrid search_grid(const CellGrid& domain_grid, double h) {
+  CellGrid g = domain_grid;
+  g.h = h;
+  for (int d = 0; d < g.dim; ++d)
+    g.n[d] = std::max<long>(1, static_cast<long>(std::ceil(domain_grid.n[d] * domain_grid.h / h - 1e-9)));
+  return g;
+}
+
 Simulation::Simulation(MPI_Comm comm, const CaseParams& p, std::ostream& log)
     : comm_(comm), p_(p), log_(log), model_(MpsModel::from_case(p)), ppe_(comm), series_(p.out_dir) {
   MPI_Comm_rank(comm_, &rank_);
   MPI_Comm_size(comm_, &nranks_);
   baseline_rss_kb_ = peak_rss_kb();
   surface_ = SurfaceRule{p.surface_pnd_low, p.surface_pnd_high, p.surface_alpha, p.surface_wall_pnd};
-  ppe_settings_ = PpeSettings{p.gamma, p.clamp_negative, p.walls_unknown, p.divergence_relaxation};
+  ppe_settings_ = PpeSettings{p.gamma, p.clamp_negative, p.walls_unknown, p.divergence_relaxation,
+                              p.gamma_interface};
   collision_ = CollisionSettings{p.collision, p.collision_distance, p.collision_restitution};
-  l_min_ = p.spacing;
+  l_min_ = p.finest();
   for (const auto& b : p.fluid)
     p_ref_ = std::max(p_ref_, p.rho * p.gravity.norm() * (b.max[p.vertical()] - p.tank.min[p.vertical()]));
 
@@ -57,6 +66,7 @@ Simulation::Simulation(MPI_Comm comm, const CaseParams& p, std::ostream& log)
     ++counts[c];
   }
   dom_ = std::make_unique<Domain>(comm_, grid);
+  search_grid_ = search_grid(grid, model_.re_lap(l_min_));
   dom_->partition(counts);
   P_ = dom_->select_owned(all);
   all = Particles();
@@ -102,7 +112,7 @@ long long Simulation::global_count() const {
 
 void Simulation::refresh_neighbors() {
   ScopedPhase s(timers_, kNeighborSearch);
-  build_neighbor_list(P_, dom_->grid(), model_.re_lap_factor, nl_);
+  build_neighbor_list(P_, search_grid_, model_.re_lap_factor, nl_);
 }
 
 double Simulation::next_dt() {
@@ -229,7 +239,7 @@ int Simulation::run() {
   const long long n = global_count();
   if (rank_ == 0)
     log_ << "mrmps " << MRMPS_VERSION << ": case " << p_.case_file << ", " << p_.dim << "D, " << n
-         << " particles on " << nranks_ << " rank(s), l0 " << p_.spacing << " m, n0 " << model_.at_re.n0
+         << " particles on " << nranks_ << " rank(s), l0 " << level_list() << " m, n0 " << model_.at_re.n0
          << ", end time " << p_.t_end << " s\n"
          << std::flush;
   int status = 0;
@@ -263,6 +273,12 @@ int Simulation::run() {
   progress(true);
   summary();
   return status;
+}
+
+std::string Simulation::level_list() const {
+  std::string s;
+  for (double L : p_.levels()) s += (s.empty() ? "" : "/") + std::to_string(L).substr(0, 8);
+  return s;
 }
 
 void Simulation::summary() {

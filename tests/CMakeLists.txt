@@ -14,8 +14,9 @@ set(MPIRUN ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG})
 set(MPIRUN_PRE ${MPIEXEC_PREFLAGS} --oversubscribe --bind-to none)
 
 add_executable(unit_tests test_main.cpp test_operators.cpp test_free_surface.cpp test_case_config.cpp
-               test_collision.cpp)
+               test_collision.cpp test_multires.cpp)
 target_link_libraries(unit_tests PRIVATE mrmps_core GTest::gtest)
+target_compile_definitions(unit_tests PRIVATE MRMPS_CASES="${CMAKE_SOURCE_DIR}/cases")
 add_test(NAME unit_tests COMMAND unit_tests)
 set_tests_properties(unit_tests PROPERTIES ENVIRONMENT "${MPI_TEST_ENV}"
                      WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
@@ -59,7 +60,19 @@ mrmps_run(run_dambreak_2d 2 dambreak_2d.yaml time.end=0.25 output.interval=0.005
 mrmps_check(check_dambreak_2d_front run_dambreak_2d ${CMAKE_SOURCE_DIR}/scripts/dambreak_front.py
             ${RUNS}/run_dambreak_2d --validation ${MRMPS_VALIDATION_DIR} --check 0.05 --check-sets ko96)
 
-mrmps_label_validation(run_hydrostatic_2d check_hydrostatic_2d run_hydrostatic_3d check_hydrostatic_3d)
+# Multi-resolution hydrostatic tank: fine bottom / coarse top, and the reverse.
+mrmps_run(run_hydrostatic_multires_2d 2 hydrostatic_multires_2d.yaml)
+mrmps_check(check_hydrostatic_multires_2d run_hydrostatic_multires_2d ${CMAKE_CURRENT_SOURCE_DIR}/check_hydrostatic.py
+            ${RUNS}/run_hydrostatic_multires_2d --depth 0.3 --time 1.0 --interface 0.15)
+mrmps_run(run_hydrostatic_multires_2d_reverse 2 hydrostatic_multires_2d.yaml particles.spacing=0.005
+          resolution.zones.0.spacing=0.01)
+mrmps_check(check_hydrostatic_multires_2d_reverse run_hydrostatic_multires_2d_reverse
+            ${CMAKE_CURRENT_SOURCE_DIR}/check_hydrostatic.py ${RUNS}/run_hydrostatic_multires_2d_reverse
+            --depth 0.3 --time 1.0 --interface 0.15)
+
+mrmps_label_validation(run_hydrostatic_2d check_hydrostatic_2d run_hydrostatic_3d check_hydrostatic_3d
+                       run_hydrostatic_multires_2d check_hydrostatic_multires_2d
+                       run_hydrostatic_multires_2d_reverse check_hydrostatic_multires_2d_reverse)
 
 # Rank invariance: 30 steps at KSP rtol 1e-10, np 1, 2, 4; fields by particle id.
 foreach(np 1 2 4)
@@ -70,6 +83,24 @@ foreach(np 2 4)
   mrmps_check(check_invariance_np_${np} "run_invariance_np_1;run_invariance_np_${np}"
               ${CMAKE_CURRENT_SOURCE_DIR}/compare_fields.py ${RUNS}/run_invariance_np_1 ${RUNS}/run_invariance_np_${np}
               --rtol 1e-6)
+endforeach()
+
+# Multi-resolution: one code path. A zone with the background spacing (half the tank) must
+# give the uniform run exactly (same particles, same sums, bitwise).
+mrmps_run(run_equal_size_zone 1 dambreak_2d.yaml particles.spacing=0.004 time.max_steps=30
+          output.interval=0 output.every_steps=30 -pressure_ksp_rtol 1e-10
+          "resolution.zones=[{min: [0.0, 0.0], max: [0.288, 0.584], spacing: 0.004}]")
+mrmps_check(check_equal_size_zone "run_invariance_np_1;run_equal_size_zone"
+            ${CMAKE_CURRENT_SOURCE_DIR}/compare_fields.py ${RUNS}/run_invariance_np_1 ${RUNS}/run_equal_size_zone --rtol 0)
+# Rank invariance with interface pairs across rank boundaries: three levels, np 1, 2, 4.
+foreach(np 1 2 4)
+  mrmps_run(run_multires_invariance_np_${np} ${np} dambreak_obstacle_2d/multi.yaml time.max_steps=30
+            output.interval=0 output.every_steps=30 -pressure_ksp_rtol 1e-10)
+endforeach()
+foreach(np 2 4)
+  mrmps_check(check_multires_invariance_np_${np} "run_multires_invariance_np_1;run_multires_invariance_np_${np}"
+              ${CMAKE_CURRENT_SOURCE_DIR}/compare_fields.py ${RUNS}/run_multires_invariance_np_1
+              ${RUNS}/run_multires_invariance_np_${np} --rtol 1e-6)
 endforeach()
 
 # Bad input: non-zero exit and a message naming the key (and file, line) before any work.
@@ -86,6 +117,11 @@ mrmps_bad(negative_spacing "line 8.*key 'particles.spacing': must be positive" $
 mrmps_bad(zero_spacing "command line override: key 'particles.spacing': must be positive"
           ${CMAKE_SOURCE_DIR}/cases/hydrostatic_2d.yaml particles.spacing=0)
 mrmps_bad(fluid_outside "line 13.*key 'geometry.fluid.0': fluid box lies outside the tank" ${D}/bad_fluid_outside.yaml)
+set(HM ${CMAKE_SOURCE_DIR}/cases/hydrostatic_multires_2d.yaml)
+mrmps_bad(zone_not_multiple "key 'resolution.zones.0.spacing': spacing 0.003 is not an integer multiple"
+          ${HM} particles.spacing=0.002 resolution.zones.0.spacing=0.003)
+mrmps_bad(zone_face_off_lattice "key 'resolution.zones.0.max': zone face 0.155 along axis 1 does not lie on the coarsest"
+          ${HM} "resolution.zones.0.max=[0.4, 0.155]")
 mrmps_bad(missing_case "case file '.*no_such_case.yaml': cannot be opened" ${D}/no_such_case.yaml)
 mrmps_bad(unwritable_output "key 'output.dir': cannot create output directory"
           ${CMAKE_SOURCE_DIR}/cases/hydrostatic_2d.yaml output.dir=/proc/mrmps_not_writable)

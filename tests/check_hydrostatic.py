@@ -3,6 +3,8 @@
 
 Asserts: bottom pressure (fluid particles of the lowest row) within 2% of rho g (H - y);
 largest fluid speed below 1% of sqrt(g H). Prints the least-squares slope of p(y) too.
+With --interface Y (multi-resolution tanks): no fluid particle ends more than one coarse
+spacing on the other side of the height Y that separated the sizes at t = 0.
 """
 import argparse
 import glob
@@ -19,6 +21,7 @@ ap.add_argument("--rho", type=float, default=1000.0)
 ap.add_argument("--g", type=float, default=9.81)
 ap.add_argument("--pressure-tol", type=float, default=0.02)
 ap.add_argument("--speed-tol", type=float, default=0.01)
+ap.add_argument("--interface", type=float, help="height of the resolution interface at t = 0")
 a = ap.parse_args()
 
 files = sorted(f for f in glob.glob(a.outdir + "/fields/[0-9]*.h5"))
@@ -31,13 +34,14 @@ with h5py.File(files[-1], "r") as f:
     p = f["pressure"][:]
     kind = f["kind"][:]
     size = f["size"][:]
+    ids = f["id"][:]
 fluid = kind == 0
 vert = 2 if np.ptp(x[:, 2]) > 0 else 1
 y = x[fluid, vert]
 pf = p[fluid]
 l0 = float(np.median(size[fluid]))
 H, rho, g = a.depth, a.rho, a.g
-bottom = y < l0
+bottom = y < y.min() + 0.5 * size[fluid][np.argmin(y)]  # the lowest row
 p_bottom = pf[bottom].mean()
 p_expect = rho * g * (H - y[bottom].mean())
 err_bottom = (p_bottom - p_expect) / p_expect
@@ -50,6 +54,19 @@ print(f"bottom pressure {p_bottom:.1f} Pa, expected {p_expect:.1f} Pa: error {10
 print(f"pressure slope {-slope:.1f} Pa/m = {-slope / (rho * g):.4f} rho g")
 print(f"largest speed {speed:.4g} m/s, limit {limit:.4g} m/s ({100 * a.speed_tol:.0f}% of sqrt(gH))")
 ok = True
+if a.interface is not None:
+    with h5py.File(files[0], "r") as f0:
+        o0 = np.argsort(f0["id"][:])
+        below0 = (f0["position"][:][o0, vert] < a.interface)[f0["kind"][:][o0] == 0]
+    o = np.argsort(ids[fluid])
+    yf, sf = y[o], size[fluid][o]
+    coarse = size[fluid].max()
+    across = np.where(below0, yf - a.interface, a.interface - yf)  # > 0: on the other side
+    worst = across.max() / coarse
+    print(f"interface y = {a.interface}: deepest crossing {worst:+.2f} coarse spacings "
+          f"(sizes {sorted(set(np.round(size[fluid], 9)))}; limit 1)")
+    if worst > 1:
+        print("FAIL: particles drifted across the resolution interface"); ok = False
 if t < a.time - 1e-9:
     print(f"FAIL: the run reached only t = {t}"); ok = False
 if abs(err_bottom) > a.pressure_tol:

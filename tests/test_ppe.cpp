@@ -43,6 +43,11 @@ TEST(Ppe, SymmetricAndConverges3D) {
   check_step(small_case("dambreak_3d_small.yaml", {"particles.spacing=0.02"}));
 }
 
+TEST(Ppe, SymmetricWithInterfacePairs) {
+  // Three levels (0.002 / 0.004 / 0.008) in one matrix: the mass-scaled Eq 20 rows stay symmetric.
+  check_step(small_case("dambreak_obstacle_2d/multi.yaml", {}));
+}
+
 TEST(Ppe, GamgAlsoConverges) {
   PetscOptionsSetValue(nullptr, "-pressure_pc_type", "gamg");
   const CaseParams p = small_case("dambreak_2d.yaml", {"particles.spacing=0.008"});

@@ -78,6 +78,13 @@ struct Box {
   }
 };
 
+/// A resolution zone (case key resolution.zones[]): particles generated inside `box` take
+/// `spacing` as their size L (method notes section 6).
+struct Zone {
+  Box box;
+  double spacing = 0;
+};
+
 /// All parameters of a run, resolved from the case file and overrides.
 /// Each field names its case key; docs/case-reference.md documents them.
 struct CaseParams {
@@ -86,7 +93,8 @@ struct CaseParams {
   double rho = 1000;               ///< fluid.density
   double nu = 1e-6;                ///< fluid.viscosity (kinematic)
   Vec3 gravity{0, -9.81, 0};       ///< fluid.gravity
-  double spacing = 0;              ///< particles.spacing (l0)
+  double spacing = 0;              ///< particles.spacing (l0 outside every resolution zone)
+  std::vector<Zone> zones;         ///< resolution.zones[] {min, max, spacing}: first match wins
   double re_factor = 2.1;          ///< kernel.re (re / l0): PND, gradient, divergence, surface
   double re_lap_factor = 4.0;      ///< kernel.re_lap (re_lap / l0): Laplacian
   Box tank;                        ///< geometry.tank.min/max: inner faces of the walls
@@ -94,6 +102,7 @@ struct CaseParams {
   std::vector<Box> fluid;          ///< geometry.fluid[].min/max
   std::vector<Box> obstacles;      ///< geometry.obstacles[].min/max
   double gamma = 0.01;             ///< ppe.gamma of Eq 9
+  double gamma_interface = 0.001;  ///< ppe.gamma_interface: gamma of particles with a neighbour of another size
   bool collision = true;           ///< collision.enabled
   double collision_distance = 0.85;///< collision.distance (fraction of l0)
   double collision_restitution = 0.2; ///< collision.restitution
@@ -123,6 +132,16 @@ struct CaseParams {
   std::string case_text;           ///< the case file as given
 
   int vertical() const { return dim - 1; }
+  /// Particle size L at a point: the spacing of the first zone containing x, else particles.spacing.
+  double spacing_at(const Vec3& x) const {
+    for (const auto& z : zones)
+      if (z.box.contains(x)) return z.spacing;
+    return spacing;
+  }
+  /// The distinct particle sizes of the case (resolution levels), finest first.
+  std::vector<double> levels() const;
+  double finest() const { return levels().front(); }
+  double coarsest() const { return levels().back(); }
 };
 
 /// Read and validate a case; throws CaseError naming key, file and line.

@@ -15,6 +15,7 @@ namespace mrmps {
 struct NeighborList {
   std::vector<std::size_t> offset;
   std::vector<int32_t> index;
+  std::size_t visited = 0;  ///< candidate pairs examined by the last build (search cost)
 
   std::size_t count(std::size_t i) const { return offset[i + 1] - offset[i]; }
   const int32_t* begin(std::size_t i) const { return index.data() + offset[i]; }
@@ -23,7 +24,8 @@ struct NeighborList {
 
 /// Build neighbour lists of the owned particles: every j != i with |r_j - r_i| < the pair
 /// radius of (i, j) for `radius_factor` (the largest radius used: re_lap), sorted by id.
-/// `grid` must have cells no smaller than that radius.
+/// Any cell side works: each pair of levels scans the cells its pair radius reaches, so a
+/// grid with the finest pair radius as side keeps fine particles off the coarse radius.
 void build_neighbor_list(const Particles& P, const CellGrid& grid, double radius_factor,
                          NeighborList& out);
 

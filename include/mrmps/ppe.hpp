@@ -18,6 +18,7 @@ struct PpeSettings {
   bool clamp_negative = true;   ///< P < 0 set to 0 after the solve
   bool walls_unknown = true;    ///< first wall layer in the PPE (dummies outside it)
   double divergence_relaxation = 0.5;  ///< factor on the velocity-divergence term of Eq 9
+  double gamma_interface = 0.001;  ///< gamma of particles with a neighbour of another size
 };
 
 /// Result of one pressure solve.

@@ -23,6 +23,9 @@ namespace mrmps {
 /// Background cell grid of a case: covers the tank with its wall layers, and headroom
 /// of one tank height above it; cells are as large as the largest pair radius.
 CellGrid case_cell_grid(const CaseParams& p);
+/// The grid of the neighbour search: the domain grid's extent with cells of side h (the
+/// finest pair radius), so fine particles do not scan the coarse radius.
+CellGrid search_grid(const CellGrid& domain_grid, double h);
 
 /// A run: particles distributed over the ranks of `comm`, advanced step by step.
 class Simulation {
@@ -53,6 +56,7 @@ class Simulation {
   void write_output();
   void progress(bool force);
   void summary();
+  std::string level_list() const;
 
   MPI_Comm comm_;
   int rank_ = 0, nranks_ = 1;
@@ -63,6 +67,7 @@ class Simulation {
   PpeSettings ppe_settings_;
   CollisionSettings collision_;
   std::unique_ptr<Domain> dom_;
+  CellGrid search_grid_;
   Particles P_;
   NeighborList nl_;
   PressureSolver ppe_;

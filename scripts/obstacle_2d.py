@@ -1,0 +1,187 @@
+#!/usr/bin/python3
+"""Analysis of the three runs of scripts/validate_obstacle_2d (Uni-Fine, Uni-Coarse, Multi).
+
+usage: obstacle_2d.py RUNS_DIR [--docs DIR]
+
+RUNS_DIR holds uni_fine/, uni_coarse/, multi/ (outputs) and <case>.log (solver logs; the
+`steps N, simulated T s, wall W s` line gives the wall time; <case>/ranks the rank count).
+
+Measures, per run:
+- surge front at 0.1 s and 0.2 s: the largest x of the fluid connected to the bulk, i.e. of
+  the connected component (particles closer than 1.5 x their mean size) that holds the
+  particle nearest the bottom-left corner; drops and splashes that separated are ignored;
+- water height at the obstacle (x in [0.292, 0.316]): the highest particle of that component
+  above the obstacle, at 0.2 s and 0.3 s;
+- CPU time = wall time x ranks (core-seconds), and relative to Uni-Fine.
+Writes DOCS/dambreak_obstacle_2d_snapshots.png (pressure, sizes to scale, 0.2 s and 0.3 s),
+DOCS/dambreak_obstacle_2d_sizes.png (initial sizes of Multi, as the paper's Fig. 3) and
+DOCS/dambreak_obstacle_2d_table.md, and prints the table.
+"""
+import argparse
+import glob
+import os
+import re
+from collections import deque
+
+import h5py
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+CASES = [("uni_fine", "Uni-Fine 0.002"), ("uni_coarse", "Uni-Coarse 0.008"), ("multi", "Multi 0.002/0.004/0.008")]
+OBSTACLE = (0.292, 0.316, 0.048)
+TANK = 0.584
+XLIM, YLIM = (-0.03, TANK + 0.03), (-0.03, 0.35)  # walls included
+
+
+def frame_at(outdir, t):
+    """The field file whose time is nearest t, and its data."""
+    best = None
+    for f in glob.glob(os.path.join(outdir, "fields", "[0-9]*.h5")):
+        with h5py.File(f, "r") as h:
+            dt = abs(float(h.attrs["time"]) - t)
+        if best is None or dt < best[0]:
+            best = (dt, f)
+    if best is None:
+        raise SystemExit(f"no output in {outdir}")
+    with h5py.File(best[1], "r") as h:
+        return {k: h[k][:] for k in ("position", "pressure", "kind", "size")} | {"time": float(h.attrs["time"])}
+
+
+def bulk(x, s):
+    """Indices of the fluid connected to the particle nearest the bottom-left corner."""
+    h = 1.5 * s.max()
+    cells = {}
+    keys = np.floor(x / h).astype(int)
+    for i, (a, b) in enumerate(keys):
+        cells.setdefault((a, b), []).append(i)
+    seen = np.zeros(len(x), bool)
+    start = int(np.argmin(x[:, 0] + x[:, 1]))
+    seen[start] = True
+    q = deque([start])
+    while q:
+        i = q.popleft()
+        a, b = keys[i]
+        for da in (-1, 0, 1):
+            for db in (-1, 0, 1):
+                for j in cells.get((a + da, b + db), ()):
+                    if not seen[j] and np.sum((x[j] - x[i]) ** 2) < (0.75 * (s[i] + s[j])) ** 2:
+                        seen[j] = True
+                        q.append(j)
+    return np.nonzero(seen)[0]
+
+
+def measures(outdir):
+    m = {}
+    for t in (0.1, 0.2, 0.3):
+        fr = frame_at(outdir, t)
+        fl = fr["kind"] == 0
+        x, s = fr["position"][fl][:, :2], fr["size"][fl]
+        b = bulk(x, s)
+        m[f"front_{t}"] = x[b, 0].max()
+        over = b[(x[b, 0] >= OBSTACLE[0]) & (x[b, 0] <= OBSTACLE[1])]
+        m[f"height_{t}"] = x[over, 1].max() if len(over) else float("nan")
+    return m
+
+
+def cpu_seconds(runs, case):
+    log = os.path.join(runs, case + ".log")
+    text = open(log).read() if os.path.exists(log) else ""
+    w = re.search(r"^steps (\d+), simulated ([\d.]+) s, wall ([\d.]+) s", text, re.M)
+    n = re.search(r"2D, (\d+) particles on (\d+) rank", text)
+    if not (w and n):
+        return None
+    ranks = int(n.group(2))
+    return {"steps": int(w.group(1)), "wall": float(w.group(3)), "ranks": ranks,
+            "cpu": float(w.group(3)) * ranks, "particles": int(n.group(1)), "t": float(w.group(2))}
+
+
+def draw(ax, fr, title, vmax):
+    """Particles as squares of their own size, coloured by pressure (solids grey)."""
+    x, s, p, k = fr["position"], fr["size"], fr["pressure"], fr["kind"]
+    ax.set_xlim(*XLIM)
+    ax.set_ylim(*YLIM)
+    ax.set_aspect("equal")
+    ax.figure.canvas.draw()
+    bbox = ax.get_window_extent()
+    pts_per_m = bbox.width / (XLIM[1] - XLIM[0]) * 72.0 / ax.figure.dpi
+    solid = k != 0
+    ax.scatter(x[solid, 0], x[solid, 1], s=(s[solid] * pts_per_m) ** 2, marker="s", c="0.6", linewidths=0)
+    sc = ax.scatter(x[~solid, 0], x[~solid, 1], s=(s[~solid] * pts_per_m) ** 2, marker="s", c=p[~solid],
+                    cmap="jet", vmin=0, vmax=vmax, linewidths=0)
+    ax.set_title(f"{title}, t = {fr['time']:.2f} s", fontsize=9)
+    ax.tick_params(labelsize=7)
+    return sc
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("runs")
+    ap.add_argument("--docs", default=os.path.join(os.path.dirname(__file__), "..", "docs"))
+    a = ap.parse_args()
+    present = [(c, lab) for c, lab in CASES if glob.glob(os.path.join(a.runs, c, "fields", "*.h5"))]
+    if not present:
+        raise SystemExit(f"no runs in {a.runs}")
+
+    # Snapshots at 0.2 s and 0.3 s.
+    fig, axes = plt.subplots(2, len(present), figsize=(4.2 * len(present), 5.2), squeeze=False)
+    sc = None
+    for col, (c, lab) in enumerate(present):
+        for row, t in enumerate((0.2, 0.3)):
+            sc = draw(axes[row][col], frame_at(os.path.join(a.runs, c), t), lab, 3000)
+    fig.colorbar(sc, ax=axes, shrink=0.8, label="pressure (Pa)")
+    snap = os.path.join(a.docs, "dambreak_obstacle_2d_snapshots.png")
+    fig.savefig(snap, dpi=130)
+    plt.close(fig)
+
+    if any(c == "multi" for c, _ in present):
+        fr = frame_at(os.path.join(a.runs, "multi"), 0.0)
+        fig, ax = plt.subplots(figsize=(7, 4))
+        ax.set_xlim(*XLIM)
+        ax.set_ylim(*YLIM)
+        ax.set_aspect("equal")
+        fig.canvas.draw()
+        pts = ax.get_window_extent().width / (XLIM[1] - XLIM[0]) * 72.0 / fig.dpi
+        x, s = fr["position"], fr["size"]
+        for L, col in ((0.002, "tab:red"), (0.004, "tab:green"), (0.008, "tab:blue")):
+            sel = np.isclose(s, L)
+            ax.scatter(x[sel, 0], x[sel, 1], s=(L * pts) ** 2, marker="s", c=col, linewidths=0,
+                       label=f"L = {L} m ({sel.sum()} particles)")
+        ax.legend(fontsize=8, loc="upper right")
+        ax.set_title("Multi: initial particle sizes (fluid, walls, obstacle)", fontsize=9)
+        fig.savefig(os.path.join(a.docs, "dambreak_obstacle_2d_sizes.png"), dpi=130)
+        plt.close(fig)
+
+    rows = []
+    ref = None
+    for c, lab in present:
+        m = measures(os.path.join(a.runs, c))
+        cost = cpu_seconds(a.runs, c)
+        if c == "uni_fine":
+            ref = (m, cost)
+        rows.append((c, lab, m, cost))
+    head = ("| case | particles | steps | CPU (core-s) | CPU / Uni-Fine | front 0.1 s (m) | front 0.2 s (m) "
+            "| height at obstacle 0.2 s (m) | height at obstacle 0.3 s (m) |")
+    lines = [head, "|" + "---|" * 9]
+    for c, lab, m, cost in rows:
+        rel = ""
+        if ref and ref[1] and cost:
+            rel = f"{cost['cpu'] / ref[1]['cpu']:.2f}"
+        fr = ""
+        if ref and c != "uni_fine":
+            fr = " ({:+.1f}%, {:+.1f}%)".format(*(100 * (m[f"front_{t}"] / ref[0][f"front_{t}"] - 1) for t in (0.1, 0.2)))
+        lines.append(f"| {lab} | {cost['particles'] if cost else '?'} | {cost['steps'] if cost else '?'} | "
+                     f"{cost['cpu']:.0f} | {rel} | {m['front_0.1']:.4f} | {m['front_0.2']:.4f}{fr} | "
+                     f"{m['height_0.2']:.4f} | {m['height_0.3']:.4f} |" if cost else
+                     f"| {lab} | ? | ? | ? | | {m['front_0.1']:.4f} | {m['front_0.2']:.4f}{fr} | "
+                     f"{m['height_0.2']:.4f} | {m['height_0.3']:.4f} |")
+    table = "\n".join(lines)
+    print(table)
+    with open(os.path.join(a.docs, "dambreak_obstacle_2d_table.md"), "w") as f:
+        f.write(table + "\n\nFront differences in brackets: relative to Uni-Fine at 0.1 s and 0.2 s.\n")
+    print(f"figures: {snap}, {os.path.join(a.docs, 'dambreak_obstacle_2d_sizes.png')}")
+
+
+if __name__ == "__main__":
+    main()
