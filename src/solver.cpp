@@ -289,7 +289,13 @@ void Simulation::summary() {
   MPI_Reduce(rss, sum, 2, MPI_DOUBLE, MPI_SUM, 0, comm_);
   MPI_Reduce(&rss[0], &mx, 1, MPI_DOUBLE, MPI_MAX, 0, comm_);
   timers_.report(comm_, log_, step_);
+  // Neighbour search cost of the last step: pairs found and candidates visited per particle.
+  double nb[3] = {double(nl_.index.size()), double(nl_.visited), double(P_.n_owned)}, nb_sum[3] = {0, 0, 0};
+  MPI_Reduce(nb, nb_sum, 3, MPI_DOUBLE, MPI_SUM, 0, comm_);
   if (rank_ != 0) return;
+  if (nb_sum[2] > 0)
+    log_ << "neighbour search: " << nb_sum[0] / nb_sum[2] << " neighbours, " << nb_sum[1] / nb_sum[2]
+         << " candidates visited per particle\n";
   char line[512];
   const double rate = wall > 0 ? double(n) * step_ / wall / nranks_ : 0;
   std::snprintf(line, sizeof line,
