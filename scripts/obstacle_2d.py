@@ -12,7 +12,8 @@ Measures, per run:
   particle nearest the bottom-left corner; drops and splashes that separated are ignored;
 - water height at the obstacle (x in [0.292, 0.316]): the highest particle of that component
   above the obstacle, at 0.2 s and 0.3 s;
-- CPU time = wall time x ranks (core-seconds), and relative to Uni-Fine.
+- CPU time: the solver's `CPU time:` line (user + system of all ranks, core-seconds), and
+  relative to Uni-Fine; wall time x ranks is in the table too.
 Writes DOCS/dambreak_obstacle_2d_snapshots.png (pressure, sizes to scale, 0.2 s and 0.3 s),
 DOCS/dambreak_obstacle_2d_sizes.png (initial sizes of Multi, as the paper's Fig. 3) and
 DOCS/dambreak_obstacle_2d_table.md, and prints the table.
@@ -93,8 +94,12 @@ def cpu_seconds(runs, case):
     if not (w and n):
         return None
     ranks = int(n.group(2))
+    # CPU time of the processes (user + system): on a shared machine less distorted by other
+    # jobs than wall x ranks; wall x ranks when an older log lacks the line.
+    c = re.search(r"^CPU time: ([\d.e+]+) core-seconds", text, re.M)
+    cpu = float(c.group(1)) if c else float(w.group(3)) * ranks
     return {"steps": int(w.group(1)), "wall": float(w.group(3)), "ranks": ranks,
-            "cpu": float(w.group(3)) * ranks, "particles": int(n.group(1)), "t": float(w.group(2))}
+            "cpu": cpu, "particles": int(n.group(1)), "t": float(w.group(2))}
 
 
 def draw(ax, fr, title, vmax):
@@ -162,8 +167,8 @@ def main():
             ref = (m, cost)
         rows.append((c, lab, m, cost))
     head = ("| case | particles | steps | CPU (core-s) | CPU / Uni-Fine | front 0.1 s (m) | front 0.2 s (m) "
-            "| height at obstacle 0.2 s (m) | height at obstacle 0.3 s (m) |")
-    lines = [head, "|" + "---|" * 9]
+            "| height at obstacle 0.2 s (m) | height at obstacle 0.3 s (m) | wall x ranks (s) |")
+    lines = [head, "|" + "---|" * 10]
     for c, lab, m, cost in rows:
         rel = ""
         if ref and ref[1] and cost:
@@ -173,9 +178,9 @@ def main():
             fr = " ({:+.1f}%, {:+.1f}%)".format(*(100 * (m[f"front_{t}"] / ref[0][f"front_{t}"] - 1) for t in (0.1, 0.2)))
         lines.append(f"| {lab} | {cost['particles'] if cost else '?'} | {cost['steps'] if cost else '?'} | "
                      f"{cost['cpu']:.0f} | {rel} | {m['front_0.1']:.4f} | {m['front_0.2']:.4f}{fr} | "
-                     f"{m['height_0.2']:.4f} | {m['height_0.3']:.4f} |" if cost else
+                     f"{m['height_0.2']:.4f} | {m['height_0.3']:.4f} | {cost['wall'] * cost['ranks']:.0f} |" if cost else
                      f"| {lab} | ? | ? | ? | | {m['front_0.1']:.4f} | {m['front_0.2']:.4f}{fr} | "
-                     f"{m['height_0.2']:.4f} | {m['height_0.3']:.4f} |")
+                     f"{m['height_0.2']:.4f} | {m['height_0.3']:.4f} | |")
     table = "\n".join(lines)
     print(table)
     with open(os.path.join(a.docs, "dambreak_obstacle_2d_table.md"), "w") as f:

@@ -14,6 +14,12 @@
 
 namespace mrmps {
 
+double cpu_seconds() {
+  struct rusage u;
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_utime.tv_sec + 1e-6 * u.ru_utime.tv_usec + u.ru_stime.tv_sec + 1e-6 * u.ru_stime.tv_usec;
+}
+
 double peak_rss_kb() {
   struct rusage u;
   getrusage(RUSAGE_SELF, &u);
@@ -292,10 +298,14 @@ void Simulation::summary() {
   // Neighbour search cost of the last step: pairs found and candidates visited per particle.
   double nb[3] = {double(nl_.index.size()), double(nl_.visited), double(P_.n_owned)}, nb_sum[3] = {0, 0, 0};
   MPI_Reduce(nb, nb_sum, 3, MPI_DOUBLE, MPI_SUM, 0, comm_);
-  if (rank_ != 0) return;
-  if (nb_sum[2] > 0)
+  double cpu = cpu_seconds(), cpu_sum = 0;
+  MPI_Reduce(&cpu, &cpu_sum, 1, MPI_DOUBLE, MPI_SUM, 0, comm_);
+  if (rank_ == 0)
+    log_ << "CPU time: " << cpu_sum << " core-seconds (user + system, all ranks, start-up included)\n";
+  if (rank_ == 0 && nb_sum[2] > 0)
     log_ << "neighbour search: " << nb_sum[0] / nb_sum[2] << " neighbours, " << nb_sum[1] / nb_sum[2]
          << " candidates visited per particle\n";
+  if (rank_ != 0) return;
   char line[512];
   const double rate = wall > 0 ? double(n) * step_ / wall / nranks_ : 0;
   std::snprintf(line, sizeof line,

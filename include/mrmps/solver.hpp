@@ -82,6 +82,8 @@ class Simulation {
   double wall_start_ = 0, last_progress_ = 0, baseline_rss_kb_ = 0;
 };
 
+/// CPU time (user + system) of this process in seconds.
+double cpu_seconds();
 /// Peak resident memory of this process in kB.
 double peak_rss_kb();
 
