@@ -51,3 +51,18 @@ mrmps_mpirun() {
   local np="$1"; shift
   mpirun -np "$np" --oversubscribe --bind-to none "$@"
 }
+
+# mrmps_validation_run NP CASE OUTDIR [key=value ...]: one validation run of CASE into OUTDIR,
+# solver log in OUTDIR.log (the summary there gives steps, wall and CPU time), rank count in
+# OUTDIR/ranks. Exits with the solver's code when it fails.
+mrmps_validation_run() {
+  local np="$1" case_file="$2" outdir="$3"; shift 3
+  mkdir -p "$(dirname "$outdir")"
+  echo "running $(basename "$(dirname "$case_file")")/$(basename "$case_file") on $np rank(s) -> $outdir (log: $outdir.log)"
+  local rc=0
+  (cd "$mrmps_root" && mrmps_mpirun "$np" "$mrmps_root/build/mrmps" "$case_file" output.dir="$outdir" "$@") \
+    > "$outdir.log" 2>&1 || rc=$?
+  if ((rc != 0)); then echo "run failed (exit $rc): see $outdir.log" >&2; tail -5 "$outdir.log" >&2; exit "$rc"; fi
+  echo "$np" > "$outdir/ranks"
+  grep -E "^steps|^CPU time" "$outdir.log" || true
+}

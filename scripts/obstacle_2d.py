@@ -3,8 +3,8 @@
 
 usage: obstacle_2d.py RUNS_DIR [--docs DIR]
 
-RUNS_DIR holds uni_fine/, uni_coarse/, multi/ (outputs) and <case>.log (solver logs; the
-`steps N, simulated T s, wall W s` line gives the wall time; <case>/ranks the rank count).
+RUNS_DIR holds uni_fine/, uni_coarse/, multi/ (outputs) and <case>.log (solver logs: the
+summary gives steps, wall and CPU time).
 
 Measures, per run:
 - surge front at 0.1 s and 0.2 s: the largest x of the fluid connected to the bulk, i.e. of
@@ -28,7 +28,12 @@ import h5py
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.collections import PolyCollection  # noqa: E402
 import numpy as np  # noqa: E402
+
+import sys  # noqa: E402
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from plot_fields import draw_particles, squares  # noqa: E402
 
 CASES = [("uni_fine", "Uni-Fine 0.002"), ("uni_coarse", "Uni-Coarse 0.008"), ("multi", "Multi 0.002/0.004/0.008")]
 OBSTACLE = (0.292, 0.316, 0.048)
@@ -104,20 +109,13 @@ def cpu_seconds(runs, case):
 
 def draw(ax, fr, title, vmax):
     """Particles as squares of their own size, coloured by pressure (solids grey)."""
-    x, s, p, k = fr["position"], fr["size"], fr["pressure"], fr["kind"]
+    pc = draw_particles(ax, fr["position"], fr["kind"], fr["size"], fr["pressure"], clim=(0, vmax),
+                        cmap="jet", limits=False)
     ax.set_xlim(*XLIM)
     ax.set_ylim(*YLIM)
-    ax.set_aspect("equal")
-    ax.figure.canvas.draw()
-    bbox = ax.get_window_extent()
-    pts_per_m = bbox.width / (XLIM[1] - XLIM[0]) * 72.0 / ax.figure.dpi
-    solid = k != 0
-    ax.scatter(x[solid, 0], x[solid, 1], s=(s[solid] * pts_per_m) ** 2, marker="s", c="0.6", linewidths=0)
-    sc = ax.scatter(x[~solid, 0], x[~solid, 1], s=(s[~solid] * pts_per_m) ** 2, marker="s", c=p[~solid],
-                    cmap="jet", vmin=0, vmax=vmax, linewidths=0)
     ax.set_title(f"{title}, t = {fr['time']:.2f} s", fontsize=9)
     ax.tick_params(labelsize=7)
-    return sc
+    return pc
 
 
 def main():
@@ -146,13 +144,11 @@ def main():
         ax.set_xlim(*XLIM)
         ax.set_ylim(*YLIM)
         ax.set_aspect("equal")
-        fig.canvas.draw()
-        pts = ax.get_window_extent().width / (XLIM[1] - XLIM[0]) * 72.0 / fig.dpi
         x, s = fr["position"], fr["size"]
         for L, col in ((0.002, "tab:red"), (0.004, "tab:green"), (0.008, "tab:blue")):
             sel = np.isclose(s, L)
-            ax.scatter(x[sel, 0], x[sel, 1], s=(L * pts) ** 2, marker="s", c=col, linewidths=0,
-                       label=f"L = {L} m ({sel.sum()} particles)")
+            ax.add_collection(PolyCollection(squares(x[sel, 0], x[sel, 1], s[sel]), facecolors=col,
+                                             edgecolors="none", label=f"L = {L} m ({sel.sum()} particles)"))
         ax.legend(fontsize=8, loc="upper right")
         ax.set_title("Multi: initial particle sizes (fluid, walls, obstacle)", fontsize=9)
         fig.savefig(os.path.join(a.docs, "dambreak_obstacle_2d_sizes.png"), dpi=130)

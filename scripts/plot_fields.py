@@ -46,6 +46,52 @@ def squares(cx, cy, s):
     return np.stack([cx[:, None] + dx, cy[:, None] + dy], axis=-1)
 
 
+def draw_particles(ax, pos, kind, size, val, clim=None, cmap="viridis", limits=True):
+    """Draw particles as squares of side `size` (to scale) on ax; fluid coloured by val.
+
+    2D (all z == 0): walls/dummies grey, bodies dark, in x-y. 3D: x-z side view, fluid and
+    bodies, far (large y) first so that near particles end on top. clim: (lo, hi), default
+    the 0.5-99.5 percentiles. limits: set the axis limits to the drawn particles.
+    Returns the fluid PolyCollection (for a colorbar), or None.
+    """
+    pos = np.asarray(pos, dtype=float).reshape(-1, 3)
+    kind = np.asarray(kind).astype(int)
+    size = np.asarray(size, dtype=float)
+    val = np.asarray(val, dtype=float)
+    is3d = pos.size > 0 and np.any(np.abs(pos[:, 2]) > 0)
+    v = 2 if is3d else 1
+    fluid = kind == 0
+    if is3d:
+        layers = [(kind == 3, "0.15")]
+    else:
+        layers = [((kind == 1) | (kind == 2), "0.65"), (kind == 3, "0.15")]
+    for mask, colour in layers:
+        if np.any(mask):
+            ax.add_collection(PolyCollection(squares(pos[mask, 0], pos[mask, v], size[mask]),
+                                             facecolors=colour, edgecolors="none"))
+    mappable = None
+    idx = np.nonzero(fluid)[0]
+    if is3d:
+        idx = idx[np.argsort(-pos[idx, 1], kind="stable")]
+    if idx.size:
+        pc = PolyCollection(squares(pos[idx, 0], pos[idx, v], size[idx]), array=val[idx],
+                            cmap=cmap, edgecolors="none")
+        finite = val[idx][np.isfinite(val[idx])]
+        if clim is None and finite.size:
+            clim = np.percentile(finite, [0.5, 99.5]) if finite.size > 100 else (finite.min(), finite.max())
+        if clim is not None:
+            pc.set_clim(clim[0], max(clim[1], clim[0] + 1e-12))
+        ax.add_collection(pc)
+        mappable = pc
+    drawn = np.ones(len(kind), bool) if not is3d else (fluid | (kind == 3))
+    if limits and drawn.any():
+        m = float(size[drawn].max())
+        ax.set_xlim(pos[drawn, 0].min() - m, pos[drawn, 0].max() + m)
+        ax.set_ylim(pos[drawn, v].min() - m, pos[drawn, v].max() + m)
+    ax.set_aspect("equal")
+    return mappable
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("target", help="output directory or a single .h5 file")
@@ -75,49 +121,9 @@ def main(argv=None):
     if val.ndim == 2:  # vector field: colour by magnitude
         val = np.linalg.norm(val, axis=1)
     is3d = pos.size > 0 and np.any(np.abs(pos[:, 2]) > 0)
-
     fig, ax = plt.subplots(figsize=(10, 6), dpi=150)
-    fluid = kind == 0
-    if is3d:
-        # Side view x-z, fluid only; draw large y first so that near (small y) ends on top.
-        idx = np.nonzero(fluid)[0]
-        idx = idx[np.argsort(-pos[idx, 1], kind="stable")]
-        xs, ys = pos[idx, 0], pos[idx, 2]
-        ylabel = "z [m]"
-        layers = []
-        fl = (xs, ys, size[idx], val[idx])
-    else:
-        ylabel = "y [m]"
-        layers = [((kind == 1) | (kind == 2), "0.65"), (kind == 3, "0.15")]
-        fl = (pos[fluid, 0], pos[fluid, 1], size[fluid], val[fluid])
-
-    for mask, colour in layers:
-        if np.any(mask):
-            pc = PolyCollection(squares(pos[mask, 0], pos[mask, 1], size[mask]),
-                                facecolors=colour, edgecolors="none")
-            ax.add_collection(pc)
-    mappable = None
-    if fl[0].size:
-        pc = PolyCollection(squares(fl[0], fl[1], fl[2]), array=fl[3],
-                            cmap="viridis", edgecolors="none")
-        finite = fl[3][np.isfinite(fl[3])]
-        if finite.size:
-            lo, hi = np.percentile(finite, [0.5, 99.5]) if finite.size > 100 else (finite.min(), finite.max())
-            if hi <= lo:
-                hi = lo + 1e-12
-            pc.set_clim(lo, hi)
-        ax.add_collection(pc)
-        mappable = pc
-
-    # Axis limits from all drawn particles
-    if is3d:
-        bx, by, bs = fl[0], fl[1], fl[2]
-    else:
-        bx, by, bs = pos[:, 0], pos[:, 1], size
-    if bx.size:
-        m = float(np.max(bs)) if bs.size else 0.0
-        ax.set_xlim(bx.min() - m, bx.max() + m)
-        ax.set_ylim(by.min() - m, by.max() + m)
+    mappable = draw_particles(ax, pos, kind, size, val)
+    ylabel = "z [m]" if is3d else "y [m]"
     ax.set_aspect("equal")
     ax.set_xlabel("x [m]")
     ax.set_ylabel(ylabel)

@@ -1,0 +1,39 @@
+# 3D water entry of a horizontal circular cylinder (seed paper section 4.3; Greenhow & Lin
+# 1983): D = 0.11 m, density 1000 kg/m^3 (neutrally buoyant; other densities by override,
+# e.g. bodies.0.density=500), centre 0.5 m above the still water, released at rest.
+# Free fall of 0.5 - 0.055 = 0.445 m brings the bottom to the water at t0 = 0.301 s with
+# 2.955 m/s: the paper's impact time and speed. We model that free fall (no imposed entry
+# speed), so the impact comes out of the run (docs/validation.md).
+# Tank 1.0 m long, 0.12 m wide (the cylinder spans it from wall to wall: a 2D flow in a 3D
+# solver), 0.6 m high; water 0.3 m deep. nu = 1.01e-6.
+# Multi-MPS 0.005 / 0.01 / 0.02 m, finest around the impact (first match wins, faces on the
+# 0.02 lattice):
+#   fine 0.005:   x 0.40-0.60, z 0.20-0.92 (the cylinder's path and the splash);
+#   medium 0.01:  x 0.20-0.80, z 0.12-0.92;
+#   coarse 0.02:  the rest.
+#   scripts/validate_water_entry cases/water_entry_3d/multi.yaml
+dimension: 3
+fluid:
+  density: 1000.0
+  viscosity: 1.01e-6
+  gravity: [0.0, 0.0, -9.81]
+particles:
+  spacing: 0.02
+resolution:
+  zones:
+    - {min: [0.40, 0.0, 0.20], max: [0.60, 0.12, 0.92], spacing: 0.005}
+    - {min: [0.20, 0.0, 0.12], max: [0.80, 0.12, 0.92], spacing: 0.01}
+geometry:
+  tank: {min: [0.0, 0.0, 0.0], max: [1.0, 0.12, 0.6]}
+  fluid:
+    - {min: [0.0, 0.0, 0.0], max: [1.0, 0.12, 0.3]}
+bodies:
+  - {name: cylinder, shape: cylinder, centre: [0.5, 0.06, 0.8], radius: 0.055, density: 1000.0, motion: vertical}
+series:
+  interval: 0.0005
+time:
+  end: 0.45
+output:
+  interval: 0.01
+petsc:
+  pressure_ksp_rtol: 1.0e-8
