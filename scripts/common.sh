@@ -66,3 +66,30 @@ mrmps_validation_run() {
   echo "$np" > "$outdir/ranks"
   grep -E "^steps|^CPU time" "$outdir.log" || true
 }
+
+# mrmps_validate_case ANALYSIS.py DEFAULT_CASE RUN_PREFIX [CASE.yaml] [--np N] [--out DIR]
+#                     [--validation DIR] [--analyse-only] [key=value ...]
+# The body of scripts/validate_dambreak_3d and validate_water_entry: run one case (default
+# DEFAULT_CASE, 2 ranks, OUTDIR runs/RUN_PREFIX_<case stem>), then scripts/ANALYSIS.py OUTDIR.
+mrmps_validate_case() {
+  local analysis="$1" case_file="$2" prefix="$3"; shift 3
+  local np=2 out="" analyse_only=0 extra=() vdir=()
+  while (($# > 0)); do
+    case "$1" in
+      --np) np="$2"; shift 2 ;;
+      --out) out="$2"; shift 2 ;;
+      --validation) vdir=(--validation "$2"); shift 2 ;;
+      --analyse-only) analyse_only=1; shift ;;
+      *.yaml) case_file="$(realpath "$1")"; shift ;;
+      *) extra+=("$1"); shift ;;
+    esac
+  done
+  out="${out:-$mrmps_root/runs/${prefix}_$(basename "$case_file" .yaml)}"
+  if ((analyse_only == 0)); then
+    ensure_deps
+    ensure_build
+    mpi_env
+    mrmps_validation_run "$np" "$case_file" "$out" "${extra[@]}"
+  fi
+  /usr/bin/python3 "$mrmps_root/scripts/$analysis" "$out" "${vdir[@]}"
+}

@@ -1,0 +1,104 @@
+#!/usr/bin/python3
+"""3D water entry of a cylinder (cases/water_entry_3d): penetration depth against Greenhow &
+Lin (1983).
+
+usage: water_entry.py OUTDIR [--validation DIR] [--body cylinder] [--diameter 0.11]
+                      [--water-level 0.3] [--out-prefix PATH]
+
+Reads /bodies/<body> of OUTDIR/series.h5. Impact: the first time the lowest point of the
+cylinder (centre - D/2) reaches the still-water level; the impact speed is -v_z there
+(linear interpolation between samples). Penetration: (z_c(t0) - z_c(t)) / D against
+tau = (t - t0) sqrt(g / D), compared with the experiment (cylinder_entry_rho1000_exp_sun2018fig.csv)
+and shown with the SPH and BEM curves of the same figure. The depth error is evaluated at
+the experimental points up to one diameter of penetration. Writes <prefix>.png and <prefix>.md
+(default prefix OUTDIR/water_entry).
+"""
+import argparse
+import os
+import sys
+
+import h5py
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+G = 9.81
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+PAPER_T0, PAPER_V0 = 0.301, 2.955
+
+
+def curve(vdir, which):
+    d = np.loadtxt(os.path.join(vdir, f"cylinder_entry_rho1000_{which}_sun2018fig.csv"), delimiter=",", skiprows=1)
+    if which == "SPH":
+        d = d[1:]  # the first row is a stray BEM point (SOURCES.md)
+    return d[np.argsort(d[:, 0])]
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("outdir")
+    ap.add_argument("--validation", default=os.path.join(ROOT, "..", "shared", "validation"))
+    ap.add_argument("--body", default="cylinder")
+    ap.add_argument("--diameter", type=float, default=0.11)
+    ap.add_argument("--water-level", type=float, default=0.3)
+    ap.add_argument("--out-prefix")
+    a = ap.parse_args()
+    prefix = a.out_prefix or os.path.join(a.outdir, "water_entry")
+    with h5py.File(os.path.join(a.outdir, "series.h5"), "r") as h:
+        g = h["bodies"][a.body]
+        t, z, w = g["time"][:], g["position"][:, -1], g["velocity"][:, -1]
+    D = a.diameter
+    bottom = z - D / 2 - a.water_level
+    hit = np.nonzero(bottom <= 0)[0]
+    if len(hit) == 0 or hit[0] == 0:
+        sys.exit(f"water_entry: the cylinder did not reach the water (lowest point {bottom.min():+.4f} m "
+                 f"above it at t = {t[-1]:.3f} s)")
+    k = hit[0]
+    f = bottom[k - 1] / (bottom[k - 1] - bottom[k])
+    t0 = t[k - 1] + f * (t[k] - t[k - 1])
+    v0 = -(w[k - 1] + f * (w[k] - w[k - 1]))
+    z0 = z[k - 1] + f * (z[k] - z[k - 1])
+    tau = (t - t0) * np.sqrt(G / D)
+    depth = (z0 - z) / D
+    exp = curve(a.validation, "exp")
+    after = tau >= 0
+    sim_at = np.interp(exp[:, 0], tau[after], depth[after], right=np.nan)
+    use = exp[:, 1] <= 1.0 + 1e-9
+    errs = (sim_at[use] - exp[use, 1]) / exp[use, 1]
+
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    ax.plot(tau[after], depth[after], "r-", label="mrmps")
+    ax.plot(exp[:, 0], exp[:, 1], "ko", label="Greenhow & Lin (1983), exp.")
+    for which, style in (("SPH", "b--"), ("BEM", "g:")):
+        c = curve(a.validation, which)
+        ax.plot(c[:, 0], c[:, 1], style, lw=1, label=f"{which} (Sun et al. 2018 figure)")
+    ax.axhline(1.0, color="0.7", lw=0.8)
+    ax.set_xlabel("(t - t0) sqrt(g / D)")
+    ax.set_ylabel("penetration / D")
+    ax.set_xlim(0, max(2.0, float(exp[:, 0].max()) + 0.1))
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    ax.set_title(f"Water entry, D = {D} m: impact t0 = {t0:.4f} s at {v0:.3f} m/s", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(prefix + ".png", dpi=130)
+    plt.close(fig)
+
+    lines = [f"impact: t0 = {t0:.4f} s (paper {PAPER_T0} s), speed {v0:.3f} m/s (paper {PAPER_V0} m/s; "
+             f"free fall of {0.5 - D / 2:.3f} m: {np.sqrt(2 * G * (0.5 - D / 2)):.3f} m/s)",
+             "", "| tau | exp. depth / D | mrmps | error |", "|---|---|---|---|"]
+    for (te, de), s in zip(exp, sim_at):
+        lines.append(f"| {te:.3f} | {de:.3f} | {s:.3f} | {100 * (s / de - 1):+.1f}% |" if np.isfinite(s)
+                     else f"| {te:.3f} | {de:.3f} | (run ended) | |")
+    if np.isfinite(errs).any():
+        lines.append(f"\nlargest depth error up to one diameter: {100 * np.nanmax(np.abs(errs)):.1f}% "
+                     f"({np.isfinite(errs).sum()} points)")
+    text = "\n".join(lines)
+    print(text)
+    with open(prefix + ".md", "w") as fo:
+        fo.write(text + "\n")
+    print(f"figure: {prefix}.png")
+
+
+if __name__ == "__main__":
+    main()
