@@ -387,6 +387,7 @@ CaseParams read_case(const std::string& file, const std::vector<std::string>& ov
   p.collision = c.get_bool("collision.enabled", true);
   p.collision_distance = c.get_double("collision.distance", 0.85);
   p.collision_restitution = c.get_double("collision.restitution", 0.2);
+  p.wall_guard = c.get_bool("collision.wall_guard", true);
   if (p.collision_distance <= 0 || p.collision_distance >= 1) c.fail("collision.distance", "must lie in (0, 1)");
   if (p.collision_restitution < 0 || p.collision_restitution > 1) c.fail("collision.restitution", "must lie in [0, 1]");
   const std::string walls = c.get_string("ppe.walls", "unknowns");

@@ -34,4 +34,46 @@ std::size_t apply_collisions(const MpsModel& m, const CollisionSettings& c, Part
   return corrected;
 }
 
+namespace {
+
+/// Mirror coordinate d of particle i back across a face at `face`; `outward` is the sign
+/// of the direction out of the solid.
+void mirror(Particles& P, std::size_t i, int d, double face, double outward, double restitution) {
+  P.position[i][d] = 2 * face - P.position[i][d];
+  if (P.velocity[i][d] * outward < 0) P.velocity[i][d] *= -restitution;
+}
+
+}  // namespace
+
+std::size_t apply_wall_guard(const WallGuard& g, Particles& P) {
+  if (!g.enabled) return 0;
+  const int v = g.dim - 1;
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < P.n_owned; ++i) {
+    if (P.kind[i] != kFluid) continue;
+    bool moved = false;
+    Vec3& x = P.position[i];
+    for (int d = 0; d < g.dim; ++d) {
+      if (x[d] < g.tank.min[d]) mirror(P, i, d, g.tank.min[d], +1, g.restitution), moved = true;
+      if (d != v && x[d] > g.tank.max[d]) mirror(P, i, d, g.tank.max[d], -1, g.restitution), moved = true;
+    }
+    for (const Box& b : g.obstacles) {
+      bool inside = true;
+      for (int d = 0; d < g.dim; ++d) inside = inside && x[d] > b.min[d] && x[d] < b.max[d];
+      if (!inside) continue;
+      // Out through the nearest face.
+      int best_d = 0;
+      double best = 1e300, face = 0, outward = 0;
+      for (int d = 0; d < g.dim; ++d) {
+        if (x[d] - b.min[d] < best) best = x[d] - b.min[d], best_d = d, face = b.min[d], outward = -1;
+        if (b.max[d] - x[d] < best) best = b.max[d] - x[d], best_d = d, face = b.max[d], outward = +1;
+      }
+      mirror(P, i, best_d, face, outward, g.restitution);
+      moved = true;
+    }
+    count += moved;
+  }
+  return count;
+}
+
 }  // namespace mrmps

@@ -58,6 +58,7 @@ Simulation::Simulation(MPI_Comm comm, const CaseParams& p, std::ostream& log)
   ppe_settings_ = PpeSettings{p.gamma, p.clamp_negative, p.walls_unknown, p.divergence_relaxation,
                               p.gamma_interface};
   collision_ = CollisionSettings{p.collision, p.collision_distance, p.collision_restitution};
+  wall_guard_ = WallGuard{p.wall_guard, p.dim, p.tank, p.obstacles, p.collision_restitution};
   l_min_ = p.finest();
   for (const auto& b : p.fluid)
     p_ref_ = std::max(p_ref_, p.rho * p.gravity.norm() * (b.max[p.vertical()] - p.tank.min[p.vertical()]));
@@ -205,6 +206,7 @@ void Simulation::advance() {
   }
   for (std::size_t i = 0; i < P.n_owned; ++i)
     if (P.kind[i] == kFluid) P.position[i] += dt * P.velocity[i];
+  wall_guard_count_ += apply_wall_guard(wall_guard_, P);
   t_ += dt;
   ++step_;
   dt_ = next_dt();
@@ -302,6 +304,10 @@ void Simulation::summary() {
   MPI_Reduce(&cpu, &cpu_sum, 1, MPI_DOUBLE, MPI_SUM, 0, comm_);
   if (rank_ == 0)
     log_ << "CPU time: " << cpu_sum << " core-seconds (user + system, all ranks, start-up included)\n";
+  long long guard = wall_guard_count_, guard_sum = 0;
+  MPI_Reduce(&guard, &guard_sum, 1, MPI_LONG_LONG, MPI_SUM, 0, comm_);
+  if (rank_ == 0 && guard_sum > 0)
+    log_ << "wall guard: " << guard_sum << " fluid particle-steps put back across a solid face\n";
   if (rank_ == 0 && nb_sum[2] > 0)
     log_ << "neighbour search: " << nb_sum[0] / nb_sum[2] << " neighbours, " << nb_sum[1] / nb_sum[2]
          << " candidates visited per particle\n";

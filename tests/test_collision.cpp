@@ -64,3 +64,32 @@ TEST(Gradient, CorrectedFormsAreExactForLinearFieldOnPerturbedLattice) {
   }
   EXPECT_LT(worst, 1e-10);
 }
+
+TEST(WallGuard, MirrorsFluidBackAcrossSolidFaces) {
+  WallGuard g;
+  g.dim = 3;
+  g.tank.min = Vec3(0, 0, 0);
+  g.tank.max = Vec3(1, 0.5, 0.6);
+  g.obstacles.push_back(Box{Vec3(0.4, 0.1, 0), Vec3(0.5, 0.4, 0.2)});
+  g.restitution = 0.5;
+  Particles P;
+  P.push_back(Vec3(0.3, 0.2, -0.004), Vec3(0.1, 0, -2.0), 0, kFluid, 0.01, 0);   // below the floor
+  P.push_back(Vec3(1.003, 0.2, 0.3), Vec3(1.0, 0, 0), 0, kFluid, 0.01, 1);       // beyond the far wall
+  P.push_back(Vec3(0.45, 0.2, 0.198), Vec3(0, 0, -1.0), 0, kFluid, 0.01, 2);      // just inside the obstacle top
+  P.push_back(Vec3(0.3, 0.2, 0.9), Vec3(0, 0, 1.0), 0, kFluid, 0.01, 3);          // above the open top: untouched
+  P.push_back(Vec3(0.3, 0.2, -0.004), Vec3(0, 0, -1.0), 0, kWall, 0.01, 4);       // solids are not moved
+  P.n_owned = P.size_all();
+  EXPECT_EQ(apply_wall_guard(g, P), 3u);
+  EXPECT_NEAR(P.position[0][2], 0.004, 1e-15);
+  EXPECT_DOUBLE_EQ(P.velocity[0][2], 1.0);  // -(-2) x 0.5
+  EXPECT_DOUBLE_EQ(P.velocity[0][0], 0.1);  // tangential velocity kept
+  EXPECT_NEAR(P.position[1][0], 0.997, 1e-15);
+  EXPECT_DOUBLE_EQ(P.velocity[1][0], -0.5);
+  EXPECT_NEAR(P.position[2][2], 0.202, 1e-15);  // out through the nearest face (the top)
+  EXPECT_DOUBLE_EQ(P.velocity[2][2], 0.5);
+  EXPECT_DOUBLE_EQ(P.position[3][2], 0.9);
+  EXPECT_DOUBLE_EQ(P.position[4][2], -0.004);
+  g.enabled = false;
+  P.position[0][2] = -0.001;
+  EXPECT_EQ(apply_wall_guard(g, P), 0u);
+}

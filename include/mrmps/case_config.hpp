@@ -106,6 +106,7 @@ struct CaseParams {
   bool collision = true;           ///< collision.enabled
   double collision_distance = 0.85;///< collision.distance (fraction of l0)
   double collision_restitution = 0.2; ///< collision.restitution
+  bool wall_guard = true;          ///< collision.wall_guard: fluid that crossed a solid face is put back
   bool clamp_negative = true;      ///< ppe.clamp_negative
   double divergence_relaxation = 0.5; ///< ppe.divergence_relaxation (beta on the div V* term)
   bool walls_unknown = true;       ///< ppe.walls: "unknowns" (first layer in the PPE) or "extrapolated"

@@ -23,4 +23,20 @@ struct CollisionSettings {
 std::size_t apply_collisions(const MpsModel& m, const CollisionSettings& c, Particles& P, const NeighborList& nl,
                              std::vector<Vec3>& work);
 
+/// Geometric guard of the solid boxes (case key collision.wall_guard, docs/numerics.md): the
+/// tank's inner faces (the top is open) and the obstacles. In 3D a fine fluid particle can slip
+/// between the particles of a coarser wall (the gap of a square wall lattice of spacing L_w
+/// has a half diagonal of 0.71 L_w). A fluid particle whose centre has crossed a solid face is
+/// mirrored back across it, and its velocity into the solid reversed times the restitution.
+struct WallGuard {
+  bool enabled = true;
+  int dim = 2;
+  Box tank;
+  std::vector<Box> obstacles;
+  double restitution = 0.2;
+};
+
+/// Apply the guard to the owned fluid particles; returns how many were put back.
+std::size_t apply_wall_guard(const WallGuard& g, Particles& P);
+
 }  // namespace mrmps

@@ -66,6 +66,8 @@ class Simulation {
   SurfaceRule surface_;
   PpeSettings ppe_settings_;
   CollisionSettings collision_;
+  WallGuard wall_guard_;
+  long long wall_guard_count_ = 0;
   std::unique_ptr<Domain> dom_;
   CellGrid search_grid_;
   Particles P_;
