@@ -48,6 +48,9 @@ add_library(mrmps_core STATIC
   src/collision.cpp
   src/ppe.cpp
   src/io.cpp
+  src/series.cpp
+  src/probes.cpp
+  src/body.cpp
   src/timers.cpp
   src/solver.cpp
 )

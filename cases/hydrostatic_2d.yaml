@@ -16,3 +16,8 @@ time:
   end: 1.0
 output:
   interval: 0.1
+# Pressure probes (series.h5): mid depth, near the bottom, and on the floor (a wall face).
+probes:
+  - {name: mid, position: [0.2, 0.15]}
+  - {name: bottom, position: [0.2, 0.0125]}
+  - {name: floor, position: [0.2, 0.0]}

@@ -4,7 +4,7 @@
 usage: plot_fields.py OUTDIR_or_FILE [--out PNG] [--field pressure]
 
 Fluid particles (kind 0) are drawn as squares of side `size` (to scale),
-coloured by the field; walls/dummies (kind 1, 2) grey; body (kind 3) dark.
+coloured by the field; walls/dummies (kind 1, 2) grey; body (kind 3, 4) dark.
 2D runs (all z == 0) are plotted in x-y; 3D runs as an x-z side view of the
 fluid only, drawn far-to-near so particles with smaller y are on top.
 Default output: OUTDIR/last.png.
@@ -62,9 +62,9 @@ def draw_particles(ax, pos, kind, size, val, clim=None, cmap="viridis", limits=T
     v = 2 if is3d else 1
     fluid = kind == 0
     if is3d:
-        layers = [(kind == 3, "0.15")]
+        layers = [((kind == 3) | (kind == 4), "0.15")]
     else:
-        layers = [((kind == 1) | (kind == 2), "0.65"), (kind == 3, "0.15")]
+        layers = [((kind == 1) | (kind == 2), "0.65"), ((kind == 3) | (kind == 4), "0.15")]
     for mask, colour in layers:
         if np.any(mask):
             ax.add_collection(PolyCollection(squares(pos[mask, 0], pos[mask, v], size[mask]),
@@ -83,7 +83,7 @@ def draw_particles(ax, pos, kind, size, val, clim=None, cmap="viridis", limits=T
             pc.set_clim(clim[0], max(clim[1], clim[0] + 1e-12))
         ax.add_collection(pc)
         mappable = pc
-    drawn = np.ones(len(kind), bool) if not is3d else (fluid | (kind == 3))
+    drawn = np.ones(len(kind), bool) if not is3d else (fluid | (kind == 3) | (kind == 4))
     if limits and drawn.any():
         m = float(size[drawn].max())
         ax.set_xlim(pos[drawn, 0].min() - m, pos[drawn, 0].max() + m)

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <set>
 #include <fstream>
 #include <sstream>
 
@@ -320,6 +321,107 @@ void read_zones(Config& c, CaseParams& p) {
       }
 }
 
+/// A name usable as an HDF5 group name and a CSV file name, unique among `seen`.
+std::string read_name(Config& c, const std::string& path, std::set<std::string>& seen) {
+  if (!c.has(path)) c.fail(path, "missing required key");
+  const std::string name = c.get_string(path, "");
+  if (name.empty() || name.find_first_of("/\\. \t") != std::string::npos)
+    c.fail(path, "must be a non-empty name without '/', '\\', '.' or blanks, got '" + name + "'");
+  if (!seen.insert(name).second) c.fail(path, "the name '" + name + "' is used twice");
+  return name;
+}
+
+void read_probes(Config& c, CaseParams& p) {
+  p.series_interval = c.get_double("series.interval", 0.0);
+  if (p.series_interval < 0) c.fail("series.interval", "must not be negative");
+  double H = 0;
+  for (const auto& b : p.fluid) H = std::max(H, b.max[p.vertical()] - p.tank.min[p.vertical()]);
+  p.reference_height = c.get_double("series.reference_height", H);
+  require_positive(c, "series.reference_height", p.reference_height);
+  std::set<std::string> names;
+  const std::size_t n = c.count("probes");
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::string path = "probes." + std::to_string(k);
+    ProbeSpec s;
+    s.name = read_name(c, path + ".name", names);
+    s.position = c.require_vec(path + ".position", p.dim);
+    s.interval = c.get_double(path + ".interval", p.series_interval);
+    if (s.interval < 0) c.fail(path + ".interval", "must not be negative");
+    p.probes.push_back(s);
+  }
+}
+
+/// The analytic volume of a body (area x 1 m in 2D; a 3D cylinder spans the tank width).
+double body_volume(const BodySpec& b, int dim) {
+  const double pi = 3.14159265358979323846;
+  switch (b.shape) {
+    case BodyShape::kBox: return (b.box.max - b.box.min).head(dim).prod();
+    case BodyShape::kCylinder: return pi * b.radius * b.radius * b.length;
+    case BodyShape::kSphere: return 4.0 / 3.0 * pi * b.radius * b.radius * b.radius;
+  }
+  return 0;
+}
+
+void read_bodies(Config& c, CaseParams& p) {
+  std::set<std::string> names;
+  const std::size_t n = c.count("bodies");
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::string path = "bodies." + std::to_string(k);
+    BodySpec b;
+    b.name = read_name(c, path + ".name", names);
+    const std::string shape = c.get_string(path + ".shape", "box");
+    if (shape == "box") {
+      b.shape = BodyShape::kBox;
+      b.box = read_box(c, path, p.dim);
+    } else if (shape == "cylinder" || shape == "sphere") {
+      b.shape = shape == "cylinder" ? BodyShape::kCylinder : BodyShape::kSphere;
+      if (b.shape == BodyShape::kSphere && p.dim == 2)
+        c.fail(path + ".shape", "a sphere needs dimension 3 (in 2D use shape: cylinder, a circle)");
+      b.centre = c.require_vec(path + ".centre", p.dim);
+      b.radius = c.require_double(path + ".radius");
+      require_positive(c, path + ".radius", b.radius);
+      if (b.shape == BodyShape::kCylinder && p.dim == 3) b.length = p.tank.max[1] - p.tank.min[1];
+      // Bounding box, for the checks below and the particle generation.
+      b.box.min = b.centre - Vec3::Constant(b.radius);
+      b.box.max = b.centre + Vec3::Constant(b.radius);
+      if (p.dim == 2) b.box.min[2] = b.box.max[2] = 0;
+      if (b.shape == BodyShape::kCylinder && p.dim == 3) {
+        b.box.min[1] = p.tank.min[1];
+        b.box.max[1] = p.tank.max[1];
+      }
+    } else {
+      c.fail(path + ".shape", "must be 'box', 'cylinder' or 'sphere', got '" + shape + "'");
+    }
+    const double tol = 1e-9 * p.spacing;
+    for (int d = 0; d < p.dim; ++d) {
+      if (d == p.vertical()) {
+        if (b.box.min[d] < p.tank.min[d] - tol) c.fail(path, "the body reaches below the tank floor");
+      } else if (b.box.min[d] < p.tank.min[d] - tol || b.box.max[d] > p.tank.max[d] + tol) {
+        c.fail(path, "the body lies outside the tank (tank " + num(p.tank.min[d]) + " .. " + num(p.tank.max[d]) +
+                         " along axis " + std::to_string(d) + ")");
+      }
+    }
+    const bool has_density = c.has(path + ".density"), has_mass = c.has(path + ".mass");
+    if (has_density == has_mass) c.fail(path, "give exactly one of 'density' and 'mass'");
+    if (has_density) {
+      b.density = c.get_double(path + ".density", 0);
+      require_positive(c, path + ".density", b.density);
+      b.mass = b.density * body_volume(b, p.dim);
+    } else {
+      b.mass = c.get_double(path + ".mass", 0);
+      require_positive(c, path + ".mass", b.mass);
+      b.density = b.mass / body_volume(b, p.dim);
+    }
+    b.velocity = c.get_double(path + ".velocity", 0.0);
+    const std::string motion = c.get_string(path + ".motion", "vertical");
+    if (motion != "fixed" && motion != "vertical") c.fail(path + ".motion", "must be 'fixed' or 'vertical'");
+    b.motion = motion == "fixed" ? BodyMotion::kFixed : BodyMotion::kVertical;
+    if (b.motion == BodyMotion::kFixed && b.velocity != 0)
+      c.fail(path + ".velocity", "a fixed body has velocity 0");
+    p.bodies.push_back(b);
+  }
+}
+
 }  // namespace
 
 std::vector<double> CaseParams::levels() const {
@@ -427,6 +529,9 @@ CaseParams read_case(const std::string& file, const std::vector<std::string>& ov
   if (p.out_interval < 0) c.fail("output.interval", "must not be negative");
   p.out_every_steps = c.get_int("output.every_steps", 0);
   p.progress_seconds = c.get_double("output.progress_seconds", 5.0);
+
+  read_probes(c, p);
+  read_bodies(c, p);
 
   p.petsc = c.get_map("petsc");
   c.check_unknown();

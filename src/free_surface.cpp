@@ -18,11 +18,11 @@ std::size_t detect_free_surface(const MpsModel& m, const SurfaceRule& rule, Part
   std::size_t count = 0;
   for (std::size_t i = 0; i < P.n_owned; ++i) {
     uint8_t surface = 0;
-    if (P.kind[i] != kDummy) {
+    if (!is_dummy(P.kind[i])) {
       const double n = P.number_density[i];
       // Wall particles: |F| is dominated by the dummies behind them, so the PND rule alone
       // decides (a partly covered wall particle is a Dirichlet P = 0 row, docs/numerics.md).
-      if (n < rule.pnd_low * n0 || (P.kind[i] == kWall && n < rule.wall_pnd * n0))
+      if (n < rule.pnd_low * n0 || (is_wall_layer(P.kind[i]) && n < rule.wall_pnd * n0))
         surface = 1;
       else if (n < rule.pnd_high * n0)
         surface = surface_vector(m, P, nl, i).norm() > rule.alpha * F0;  // Eq 15

@@ -3,6 +3,8 @@
 #include "mrmps/geometry.hpp"
 
 #include <algorithm>
+#include "mrmps/body.hpp"
+
 #include <array>
 #include <cmath>
 
@@ -107,6 +109,8 @@ void add_fluid(const Lattice& lat, Particles& P, int64_t& next_id) {
                    if (!lat.open(i)) return;
                    const Vec3 x = lat.position(i);
                    if (!lat.owns(x)) return;
+                   for (const auto& body : p.bodies)
+                     if (inside_body(body, p.dim, x)) return;
                    for (const auto& b : p.fluid)
                      if (b.contains(x)) {
                        P.push_back(x, Vec3::Zero(), 0.0, kFluid, lat.L, next_id++);
@@ -125,6 +129,14 @@ Particles generate_particles(const CaseParams& p) {
   int64_t next_id = 0;
   for (const auto& lat : lattices) add_solids(lat, P, next_id);
   for (const auto& lat : lattices) add_fluid(lat, P, next_id);
+  // Rigid bodies (body.cpp) on each level's lattice, at the points the level owns, in the
+  // tank and the headroom above it.
+  Box region = p.tank;
+  region.max[p.vertical()] += p.tank.max[p.vertical()] - p.tank.min[p.vertical()];
+  for (const auto& lat : lattices)
+    for (const auto& body : p.bodies)
+      append_body_particles(body, p.dim, p.tank.min, lat.L, p.wall_layers, region, P, next_id,
+                            [&](const Vec3& x) { return lat.owns(x); });
   P.n_owned = P.size_all();
   return P;
 }

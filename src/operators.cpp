@@ -75,9 +75,10 @@ void divergence(const MpsModel& m, const Particles& P, const NeighborList& nl,
 }
 
 void pressure_gradient(const MpsModel& m, const Particles& P, const NeighborList& nl,
-                       const std::vector<double>& p, std::vector<Vec3>& out) {
+                       const std::vector<double>& p, std::vector<Vec3>& out, BodyReaction* bodies) {
   out.resize(P.size_all());
   const double c = m.dim / m.at_re.n0;
+  std::vector<Vec3> sb(bodies ? bodies->reaction->size() : 0);  // body terms of particle i
   for (std::size_t i = 0; i < P.n_owned; ++i) {
     double p_hat = p[i];  // P^_i: the smallest pressure around i (Koshizuka et al. 1998)
     if (m.gradient_form == GradientForm::kMin)
@@ -85,21 +86,35 @@ void pressure_gradient(const MpsModel& m, const Particles& P, const NeighborList
                         [&](int32_t j, const Pair&, double, double) { p_hat = std::min(p_hat, p[j]); });
     Vec3 s = Vec3::Zero();
     Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
+    const bool split = bodies && P.kind[i] == kFluid;
+    bool touches = false;
+    if (split) std::fill(sb.begin(), sb.end(), Vec3::Zero());
     for_each_neighbor(m, P, nl, i, m.re_factor, [&](int32_t j, const Pair& q, double W, double A) {
       const double pair = m.gradient_form == GradientForm::kSymmetric ? p[j] + p[i]
                           : m.gradient_form == GradientForm::kMin     ? p[j] - p_hat
                                                                       : p[j] - p[i];
-      s += pair / (q.dist * q.dist) * W * A * q.r;
+      const Vec3 term = pair / (q.dist * q.dist) * W * A * q.r;
+      s += term;
+      if (split && (*bodies->body_of)[j] >= 0) {
+        sb[(*bodies->body_of)[j]] += term;
+        touches = true;
+      }
       if (m.gradient_correction) M += (c * W * A / (q.dist * q.dist)) * (q.r * q.r.transpose());
     });
+    Eigen::Matrix3d C = Eigen::Matrix3d::Identity();
     if (m.gradient_correction) {
       // Corrective matrix (Khayyer & Gotoh 2011): exact for linear fields on any arrangement.
       if (m.dim == 2) M(2, 2) = 1.0;
       // Skipped where the neighbourhood is too one-sided to invert safely (det <= 0.2; a
       // full lattice gives det = 1).
-      if (std::abs(M.determinant()) > 0.2) s = M.inverse() * s;
+      if (std::abs(M.determinant()) > 0.2) C = M.inverse();
+      s = C * s;
     }
     out[i] = c * s;  // Eq 18 (Eq 5 when A = 1)
+    if (touches) {
+      const double volume = m.mass(P.size[i]) / m.rho;  // m_i / rho
+      for (std::size_t b = 0; b < sb.size(); ++b) (*bodies->reaction)[b] += volume * c * (C * sb[b]);
+    }
   }
 }
 
@@ -122,12 +137,13 @@ namespace mrmps {
 
 void extrapolate_dummy_pressure(const MpsModel& m, Particles& P, const NeighborList& nl) {
   for (std::size_t i = 0; i < P.n_owned; ++i) {
-    if (P.kind[i] != kDummy) continue;
+    if (!is_dummy(P.kind[i])) continue;
+    const int32_t outer = P.kind[i] == kDummy ? kWall : kBody;  // a body's dummies take its own surface's
     int32_t wall = -1;
     double best = 0;
     for (const int32_t* it = nl.begin(i); it != nl.end(i); ++it) {  // id order: ties go to the lower id
       const int32_t j = *it;
-      if (P.kind[j] != kWall) continue;
+      if (P.kind[j] != outer) continue;
       const double d2 = (P.position[j] - P.position[i]).squaredNorm();
       if (wall < 0 || d2 < best) {
         wall = j;
@@ -143,7 +159,7 @@ void extrapolate_dummy_pressure(const MpsModel& m, Particles& P, const NeighborL
 
 void extrapolate_solid_pressure(const MpsModel& m, Particles& P, const NeighborList& nl) {
   for (std::size_t i = 0; i < P.n_owned; ++i) {
-    if (P.kind[i] != kWall && P.kind[i] != kDummy) continue;
+    if (P.kind[i] == kFluid) continue;
     double sw = 0, sp = 0;
     for (const int32_t* it = nl.begin(i); it != nl.end(i); ++it) {
       const int32_t j = *it;

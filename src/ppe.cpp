@@ -167,7 +167,7 @@ void PressureSolver::assemble(const MpsModel& m, const PpeSettings& s, const Par
     bool interface = false;  // a neighbour of another size: gamma_interface (section 2.2)
     for_each_neighbor(m, P, nl, i, m.re_lap_factor, [&](int32_t j, const Pair&, double W, double) {
       interface = interface || P.size[j] != Li;
-      if (s.walls_unknown && P.kind[j] == kDummy) return;  // dummies are not in the PPE
+      if (s.walls_unknown && is_dummy(P.kind[j])) return;  // dummies are not in the PPE
       const double a = scale * laplacian_coefficient(m, Li, P.size[j], W);
       diag += a;
       if (P.ppe_row[j] >= 0) {

@@ -50,7 +50,8 @@ CellGrid search_grid(const CellGrid& domain_grid, double h) {
 }
 
 Simulation::Simulation(MPI_Comm comm, const CaseParams& p, std::ostream& log)
-    : comm_(comm), p_(p), log_(log), model_(MpsModel::from_case(p)), ppe_(comm), series_(p.out_dir) {
+    : comm_(comm), p_(p), log_(log), model_(MpsModel::from_case(p)), ppe_(comm), series_(p.out_dir),
+      probes_(p.probes), bodies_(p.bodies, p.dim) {
   MPI_Comm_rank(comm_, &rank_);
   MPI_Comm_size(comm_, &nranks_);
   baseline_rss_kb_ = peak_rss_kb();
@@ -75,6 +76,7 @@ Simulation::Simulation(MPI_Comm comm, const CaseParams& p, std::ostream& log)
   dom_ = std::make_unique<Domain>(comm_, grid);
   search_grid_ = search_grid(grid, model_.re_lap(l_min_));
   dom_->partition(counts);
+  bodies_.identify(all);
   P_ = dom_->select_owned(all);
   all = Particles();
   timers_.enter(kHalo);
@@ -85,6 +87,28 @@ Simulation::Simulation(MPI_Comm comm, const CaseParams& p, std::ostream& log)
   number_density(model_, P_, nl_, P_.number_density);
   if (p.initial_hydrostatic) initial_hydrostatic_pressure();
   dt_ = next_dt();
+  setup_series();
+}
+
+void Simulation::setup_series() {
+  // series.h5 exists when the case has probes or bodies; rank 0 writes it.
+  if (rank_ != 0 || (p_.probes.empty() && p_.bodies.empty())) return;
+  writer_ = std::make_unique<SeriesWriter>(p_.out_dir + "/series.h5");
+  writer_->create();
+  const double H = p_.reference_height;
+  probes_.declare(*writer_, model_.rho * model_.gravity.norm() * H, H);
+  bodies_.declare(*writer_, p_.series_interval);
+}
+
+void Simulation::record_series() {
+  // Probes (collective: one MPI_Reduce) and bodies (replicated state) at the current time.
+  ScopedPhase s(timers_, kOutput);
+  probes_.sample(comm_, model_, P_, t_, writer_.get());
+  bodies_.sample(t_, writer_.get());
+}
+
+void Simulation::flush_series() {
+  if (writer_) writer_->flush();
 }
 
 void Simulation::initial_hydrostatic_pressure() {
@@ -170,12 +194,13 @@ void Simulation::advance() {
     dom_->exchange(P.velocity);
   }
 
-  // 3. PPE, Eq 9, with div V* (Eq 6). Solid particles are at rest (velocity 0), except with
-  // ppe.walls: extrapolated, where they enter with dt g, the velocity of water held at rest:
-  // there their Dirichlet pressure already carries the hydrostatic support.
+  // 3. PPE, Eq 9, with div V* (Eq 6). Solid particles enter with their own velocity (0 for
+  // walls, the body velocity V_b^k for bodies), plus dt g with ppe.walls: extrapolated, the
+  // velocity of water held at rest: there their Dirichlet pressure carries the hydrostatic support.
   work3_ = P.velocity;
-  for (std::size_t j = 0; j < P.size_all(); ++j)
-    if (is_solid(P.kind[j])) work3_[j] = ppe_settings_.walls_unknown ? Vec3::Zero() : Vec3(dt * model_.gravity);
+  if (!ppe_settings_.walls_unknown)
+    for (std::size_t j = 0; j < P.size_all(); ++j)
+      if (is_solid(P.kind[j])) work3_[j] += dt * model_.gravity;
   divergence(model_, P, nl_, work3_, work1_);
   {
     ScopedPhase s(timers_, kPpeAssembly);
@@ -194,7 +219,8 @@ void Simulation::advance() {
   }
 
   // 4. Correction, Eqs 12-13: V^{k+1} = V* - dt/rho grad P^{k+1}; r^{k+1} = r^k + dt V^{k+1}.
-  pressure_gradient(model_, P, nl_, P.pressure, work3_);
+  // The same gradient gives the reactions on the bodies (Eq 22, body.hpp).
+  pressure_gradient(model_, P, nl_, P.pressure, work3_, bodies_.begin_step(P));
   for (std::size_t i = 0; i < P.n_owned; ++i)
     if (P.kind[i] == kFluid) P.velocity[i] -= dt / model_.rho * work3_[i];
   if (collision_.enabled) {
@@ -207,11 +233,13 @@ void Simulation::advance() {
   for (std::size_t i = 0; i < P.n_owned; ++i)
     if (P.kind[i] == kFluid) P.position[i] += dt * P.velocity[i];
   wall_guard_count_ += apply_wall_guard(wall_guard_, P);
+  // 5. Rigid bodies, Eqs 21-22: force summed over the ranks, vertical motion, particles moved.
+  bodies_.advance(comm_, dt, model_.gravity, p_.vertical(), P);
   t_ += dt;
   ++step_;
   dt_ = next_dt();
 
-  // 5. Particles that changed owner migrate; ghosts are rebuilt.
+  // 6. Particles that changed owner migrate; ghosts are rebuilt.
   ScopedPhase s(timers_, kHalo);
   dom_->migrate(P, step_);
   dom_->sort_by_cell(P);
@@ -221,6 +249,7 @@ void Simulation::advance() {
 void Simulation::write_output() {
   ScopedPhase s(timers_, kOutput);
   series_.write(comm_, t_, step_, P_);
+  flush_series();
   last_out_step_ = step_;
 }
 
@@ -252,11 +281,13 @@ int Simulation::run() {
          << std::flush;
   int status = 0;
   try {
+    record_series();
     write_output();
     next_out_ = p_.out_interval;
     const double eps = 1e-12 * std::max(1.0, p_.t_end);
     while (t_ < p_.t_end - eps && (p_.max_steps < 0 || step_ < p_.max_steps)) {
       advance();
+      record_series();
       const bool by_time = p_.out_interval > 0 && t_ >= next_out_ - eps;
       const bool by_step = p_.out_every_steps > 0 && step_ % p_.out_every_steps == 0;
       if (by_time || by_step) {
@@ -266,9 +297,15 @@ int Simulation::run() {
       progress(false);
     }
     if (last_out_step_ != step_) write_output();  // the final state, unless just written
+    flush_series();
   } catch (const RunError& e) {
     timers_.enter(kOther);
     if (rank_ == 0) log_ << "\nerror: " << e.what() << "\n";
+    try {
+      flush_series();  // the probe and body rows up to the failure
+    } catch (const std::exception& e2) {
+      if (rank_ == 0) log_ << "could not write series.h5: " << e2.what() << "\n";
+    }
     try {
       P_.n_owned = std::min(P_.n_owned, P_.size_all());
       write_fields(comm_, p_.out_dir + "/crash.h5", t_, step_, P_);

@@ -14,7 +14,8 @@ set(MPIRUN ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG})
 set(MPIRUN_PRE ${MPIEXEC_PREFLAGS} --oversubscribe --bind-to none)
 
 add_executable(unit_tests test_main.cpp test_operators.cpp test_free_surface.cpp test_case_config.cpp
-               test_collision.cpp test_multires.cpp)
+               test_collision.cpp test_multires.cpp
+               test_series.cpp)
 target_link_libraries(unit_tests PRIVATE mrmps_core GTest::gtest)
 target_compile_definitions(unit_tests PRIVATE MRMPS_CASES="${CMAKE_SOURCE_DIR}/cases")
 add_test(NAME unit_tests COMMAND unit_tests)
@@ -73,6 +74,22 @@ mrmps_check(check_hydrostatic_multires_2d_reverse run_hydrostatic_multires_2d_re
 mrmps_label_validation(run_hydrostatic_2d check_hydrostatic_2d run_hydrostatic_3d check_hydrostatic_3d
                        run_hydrostatic_multires_2d check_hydrostatic_multires_2d
                        run_hydrostatic_multires_2d_reverse check_hydrostatic_multires_2d_reverse)
+
+# Pressure probes (series.h5) in the hydrostatic tank, 0.2 s at np 1 (np 2 in the invariance runs): the mean over
+# t >= 0.1 s within 2% of rho g depth at mid depth and near the bottom (measured: -0.66%
+# and -0.38%, sample std 0.5% and 0.34%; docs/validation.md).
+mrmps_run(run_probes_2d 1 hydrostatic_2d.yaml time.end=0.2 output.interval=0.1)
+mrmps_check(check_probes_2d run_probes_2d ${CMAKE_CURRENT_SOURCE_DIR}/check_series.py probes ${RUNS}/run_probes_2d
+            --expect mid:0.15 bottom:0.2875 --from 0.1 --tol 0.02)
+# A failing run keeps its series: time.dt 0.02 s makes a particle leave the domain in step 3
+# (exit 3); the rows of t = 0, 0.02, 0.04 were flushed at the failure (no field output then).
+add_test(NAME run_failing_series COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/expect_status.sh 3 ${MPIRUN} 2 ${MPIRUN_PRE}
+         $<TARGET_FILE:mrmps> ${CMAKE_SOURCE_DIR}/cases/hydrostatic_2d.yaml output.dir=${RUNS}/run_failing_series
+         time.dt=0.02)
+set_tests_properties(run_failing_series PROPERTIES ENVIRONMENT "${MPI_TEST_ENV}" FIXTURES_SETUP run_failing_series
+                     PROCESSORS 2)
+mrmps_check(check_failing_series run_failing_series ${CMAKE_CURRENT_SOURCE_DIR}/check_series.py failed
+            ${RUNS}/run_failing_series --times 0 0.02 0.04)
 
 # Rank invariance: 30 steps at KSP rtol 1e-10, np 1, 2, 4; fields by particle id.
 foreach(np 1 2 4)

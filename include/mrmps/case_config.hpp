@@ -85,6 +85,31 @@ struct Zone {
   double spacing = 0;
 };
 
+/// A pressure probe (case key probes[]; method notes section 8).
+struct ProbeSpec {
+  std::string name;              ///< probes[].name: the group /probes/<name> of series.h5
+  Vec3 position = Vec3::Zero();  ///< probes[].position
+  double interval = 0;           ///< probes[].interval (simulated s; default series.interval; 0: every step)
+};
+
+/// Shape and motion of a rigid body (case keys bodies[].shape, bodies[].motion).
+enum class BodyShape { kBox, kCylinder, kSphere };
+enum class BodyMotion { kFixed, kVertical };
+
+/// A rigid body (case key bodies[]; method notes section 7, Eqs 21-22).
+struct BodySpec {
+  std::string name;                 ///< bodies[].name: the group /bodies/<name> of series.h5
+  BodyShape shape = BodyShape::kBox;///< bodies[].shape: box | cylinder | sphere
+  Box box;                          ///< bodies[].min/max (box)
+  Vec3 centre = Vec3::Zero();       ///< bodies[].centre (cylinder, sphere)
+  double radius = 0;                ///< bodies[].radius (cylinder, sphere)
+  double length = 1;                ///< cylinder length along y in 3D: the tank width; 1 in 2D
+  double density = 0;               ///< bodies[].density (mass = density x analytic volume)
+  double mass = 0;                  ///< bodies[].mass (given, or from density); per metre of depth in 2D
+  double velocity = 0;              ///< bodies[].velocity: initial vertical velocity
+  BodyMotion motion = BodyMotion::kVertical;  ///< bodies[].motion: fixed | vertical
+};
+
 /// All parameters of a run, resolved from the case file and overrides.
 /// Each field names its case key; docs/case-reference.md documents them.
 struct CaseParams {
@@ -128,6 +153,10 @@ struct CaseParams {
   double out_interval = 0;         ///< output.interval (simulated seconds)
   long out_every_steps = 0;        ///< output.every_steps (0: off)
   double progress_seconds = 5;     ///< output.progress_seconds (wall clock)
+  std::vector<ProbeSpec> probes;   ///< probes[]
+  std::vector<BodySpec> bodies;    ///< bodies[]
+  double series_interval = 0;      ///< series.interval (simulated s; 0: every step)
+  double reference_height = 0;     ///< series.reference_height H of P/(rho g H) (default: deepest fluid box)
   std::vector<std::pair<std::string, std::string>> petsc;  ///< petsc: block
   std::string resolved_yaml;       ///< the resolved tree, for the output directory
   std::string case_text;           ///< the case file as given

@@ -78,9 +78,20 @@ void laplacian_scalar(const MpsModel& m, const Particles& P, const NeighborList&
 void divergence(const MpsModel& m, const Particles& P, const NeighborList& nl,
                 const std::vector<Vec3>& v, std::vector<double>& out);
 
-/// Conservative pressure gradient of Eq 18 (Eq 5 for equal sizes) for every owned particle.
+/// Body reactions of Eq 22 in discrete form, filled by pressure_gradient: for every owned
+/// fluid particle i, the terms of its neighbours j with body_of[j] = b >= 0 in (grad P)_i
+/// (the same pair pressure, size factor and corrective matrix as the gradient itself) add
+/// reaction[b] += (m_i / rho) (grad P)_i|_b: minus the pressure force those body particles
+/// exert on i (the force on i is -(m_i / rho) grad P).
+struct BodyReaction {
+  const std::vector<int32_t>* body_of = nullptr;  ///< per local particle: body index or -1
+  std::vector<Vec3>* reaction = nullptr;          ///< per body, accumulated
+};
+
+/// Conservative pressure gradient of Eq 18 (Eq 5 for equal sizes) for every owned particle;
+/// with `bodies`, also the body reactions (see BodyReaction).
 void pressure_gradient(const MpsModel& m, const Particles& P, const NeighborList& nl,
-                       const std::vector<double>& p, std::vector<Vec3>& out);
+                       const std::vector<double>& p, std::vector<Vec3>& out, BodyReaction* bodies = nullptr);
 
 /// Plain gradient D/n0 sum (phi_j - phi_i) r_ij W / r^2 (Eq 5 with phi_j - phi_i): a test
 /// operator for consistency on lattices; the solver uses pressure_gradient.

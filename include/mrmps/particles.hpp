@@ -9,8 +9,16 @@ namespace mrmps {
 
 using Vec3 = Eigen::Vector3d;  ///< positions and vectors; z = 0 in 2D
 
-/// Particle kinds (output dataset `kind`).
-enum Kind : int32_t { kFluid = 0, kWall = 1, kDummy = 2, kBody = 3 };
+/// Particle kinds (output dataset `kind`). A rigid body has 3 layers like a wall: its outer
+/// layer (kBody) acts as the first wall layer, its inner layers (kBodyDummy) as dummies.
+enum Kind : int32_t { kFluid = 0, kWall = 1, kDummy = 2, kBody = 3, kBodyDummy = 4 };
+
+/// Outer solid layer (tank wall or body surface): a PPE unknown with ppe.walls: unknowns.
+inline bool is_wall_layer(int32_t kind) { return kind == kWall || kind == kBody; }
+/// Inner solid layers (tank or body dummies): count in the PND, not in the PPE.
+inline bool is_dummy(int32_t kind) { return kind == kDummy || kind == kBodyDummy; }
+/// Body particles (either layer).
+inline bool is_body(int32_t kind) { return kind == kBody || kind == kBodyDummy; }
 
 /// All particles a rank holds. Indices [0, n_owned) are owned; [n_owned, size()) ghosts.
 struct Particles {

@@ -31,10 +31,10 @@ struct PpeStats {
 
 /// True for kinds whose particles are PPE unknowns (fluid that is not free surface).
 inline bool is_unknown_kind(int32_t kind, bool walls_unknown) {
-  return kind == kFluid || (walls_unknown && kind == kWall);
+  return kind == kFluid || (walls_unknown && is_wall_layer(kind));
 }
-/// True for solid particles (wall, dummy): Dirichlet values in the PPE.
-inline bool is_solid(int32_t kind) { return kind == kWall || kind == kDummy; }
+/// True for solid particles (wall, dummy, body): Dirichlet values in the PPE.
+inline bool is_solid(int32_t kind) { return kind != kFluid; }
 
 /// The assembled system of one step (matrix rows of this rank), kept for tests.
 class PressureSolver {

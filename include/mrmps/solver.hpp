@@ -8,6 +8,7 @@
 #include <ostream>
 #include <string>
 
+#include "mrmps/body.hpp"
 #include "mrmps/case_config.hpp"
 #include "mrmps/collision.hpp"
 #include "mrmps/domain.hpp"
@@ -16,6 +17,8 @@
 #include "mrmps/neighbor_search.hpp"
 #include "mrmps/operators.hpp"
 #include "mrmps/ppe.hpp"
+#include "mrmps/probes.hpp"
+#include "mrmps/series.hpp"
 #include "mrmps/timers.hpp"
 
 namespace mrmps {
@@ -46,6 +49,9 @@ class Simulation {
   const MpsModel& model() const { return model_; }
   const Domain& domain() const { return *dom_; }
   PressureSolver& pressure_solver() { return ppe_; }
+  const RigidBodies& bodies() const { return bodies_; }
+  /// OUTDIR/series.h5 (rank 0, when the case has probes or bodies; else null).
+  SeriesWriter* series_writer() { return writer_.get(); }
   long long global_count() const;
 
  private:
@@ -57,6 +63,10 @@ class Simulation {
   void progress(bool force);
   void summary();
   std::string level_list() const;
+  // Time series (probes.cpp, body.cpp, series.cpp): rank 0 writes OUTDIR/series.h5.
+  void setup_series();
+  void record_series();
+  void flush_series();
 
   MPI_Comm comm_;
   int rank_ = 0, nranks_ = 1;
@@ -76,6 +86,9 @@ class Simulation {
   PpeStats ppe_stats_;
   PhaseTimers timers_;
   FieldSeries series_;
+  ProbeSet probes_;
+  RigidBodies bodies_;
+  std::unique_ptr<SeriesWriter> writer_;
   std::vector<Vec3> work3_;
   std::vector<double> work1_;
   double t_ = 0, dt_ = 0, next_out_ = 0, l_min_ = 0, p_ref_ = 0, dt_start_ = 0;

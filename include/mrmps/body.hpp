@@ -1,0 +1,78 @@
+#pragma once
+/// @file body.hpp
+/// Rigid bodies in vertical motion (method notes section 7, Eqs 21-22): particle generation
+/// on a lattice of a given spacing, identification of a body's particles, the force on the
+/// body from the pressure gradient, and the motion M z'' = -M g + F_z.
+#include <mpi.h>
+
+#include <functional>
+#include <vector>
+
+#include "mrmps/case_config.hpp"
+#include "mrmps/operators.hpp"
+#include "mrmps/particles.hpp"
+#include "mrmps/series.hpp"
+
+namespace mrmps {
+
+/// Signed depth of x below the body's surface (> 0 inside). A 3D cylinder has its axis
+/// along y (the tank width) and no end faces.
+double body_depth(const BodySpec& b, int dim, const Vec3& x);
+inline bool inside_body(const BodySpec& b, int dim, const Vec3& x) { return body_depth(b, dim, x) > 0; }
+
+/// Append the particles of body b: the lattice points origin + (i + 1/2) L (i integer)
+/// inside `region` whose depth d satisfies 0 < d <= layers L; layer ceil(d / L) = 1 is the
+/// surface (kBody, a PPE unknown like the first wall layer), deeper layers kBodyDummy.
+/// Ids are next_id, next_id + 1, ... (next_id is advanced). `keep` selects the points of
+/// this lattice (a resolution level keeps the points of its zones).
+void append_body_particles(const BodySpec& b, int dim, const Vec3& origin, double L, int layers, const Box& region,
+                           Particles& P, int64_t& next_id,
+                           const std::function<bool(const Vec3&)>& keep = [](const Vec3&) { return true; });
+
+/// State of a body: centre (box centre, or circle / sphere centre), velocity, the force of
+/// the last step (Eq 22), all as 3-vectors; motion is vertical only.
+struct BodyState {
+  Vec3 centre = Vec3::Zero(), velocity = Vec3::Zero(), force = Vec3::Zero();
+};
+
+/// The bodies of a run. The state is replicated on every rank.
+class RigidBodies {
+ public:
+  RigidBodies(const std::vector<BodySpec>& specs, int dim);
+
+  bool empty() const { return specs_.empty(); }
+  /// Find each body's particles (kind body, inside its shape) in the initial particles.
+  void identify(const Particles& all);
+  /// Before the pressure gradient of a step: map local particles to bodies and clear the
+  /// reactions. Returns the reaction to pass to pressure_gradient (null without bodies).
+  BodyReaction* begin_step(const Particles& P);
+  /// Eq 21 with the force of Eq 22 (local reactions summed over ranks, one MPI_Allreduce),
+  /// semi-implicit Euler like the fluid: v^{k+1} = v^k + dt (g + F^{k+1}/M) (vertical
+  /// component), z^{k+1} = z^k + dt v^{k+1}. Owned body particles move rigidly with it.
+  /// A fixed body keeps velocity 0; its force is still measured.
+  void advance(MPI_Comm comm, double dt, const Vec3& gravity, int vertical, Particles& P);
+
+  /// Declare the body series in `w` (rank 0) and set the sampling interval.
+  void declare(SeriesWriter& w, double interval);
+  /// Append the rows due at time t (interval 0: every call) to w (rank 0; null elsewhere).
+  void sample(double t, SeriesWriter* w);
+
+  const std::vector<BodyState>& state() const { return state_; }
+  /// Restore the state (restart); the particles carry their own positions and velocities.
+  void set_state(const std::vector<BodyState>& s) { state_ = s; }
+  const BodySpec& spec(std::size_t b) const { return specs_[b]; }
+
+ private:
+  std::vector<BodySpec> specs_;
+  int dim_;
+  std::vector<BodyState> state_;
+  std::vector<int64_t> ids_;     ///< sorted ids of all body particles
+  std::vector<int32_t> owner_;   ///< body of ids_[k]
+  std::vector<int32_t> body_of_; ///< per local particle, for the current step
+  std::vector<Vec3> reaction_;   ///< per body, local sums
+  BodyReaction reaction_args_;
+  std::vector<std::size_t> index_;  ///< series index of each body
+  double interval_ = 0, next_ = 0;
+};
+
+}  // namespace mrmps

@@ -1,0 +1,141 @@
+/// @file body.cpp
+/// Rigid bodies in vertical motion: particles, force (Eq 22), motion (Eq 21).
+#include "mrmps/body.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+namespace mrmps {
+
+double body_depth(const BodySpec& b, int dim, const Vec3& x) {
+  switch (b.shape) {
+    case BodyShape::kBox: {
+      double d = std::numeric_limits<double>::infinity();
+      for (int a = 0; a < dim; ++a) d = std::min({d, x[a] - b.box.min[a], b.box.max[a] - x[a]});
+      return d;
+    }
+    case BodyShape::kCylinder: {
+      Vec3 r = x - b.centre;
+      if (dim == 3) r[1] = 0;  // axis along y, the tank width
+      return b.radius - r.norm();
+    }
+    case BodyShape::kSphere: return b.radius - (x - b.centre).norm();
+  }
+  return -1;
+}
+
+void append_body_particles(const BodySpec& b, int dim, const Vec3& origin, double L, int layers, const Box& region,
+                           Particles& P, int64_t& next_id, const std::function<bool(const Vec3&)>& keep) {
+  // Lattice index range of the body's bounding box, clipped to the region.
+  std::array<long, 3> lo{0, 0, 0}, hi{0, 0, 0};
+  for (int a = 0; a < dim; ++a) {
+    const double from = std::max(b.box.min[a], region.min[a]), to = std::min(b.box.max[a], region.max[a]);
+    lo[a] = static_cast<long>(std::floor((from - origin[a]) / L - 0.5));
+    hi[a] = static_cast<long>(std::ceil((to - origin[a]) / L - 0.5));
+  }
+  const double tol = 1e-9 * L;
+  Vec3 v0 = Vec3::Zero();
+  v0[dim - 1] = b.velocity;
+  for (long i = lo[0]; i <= hi[0]; ++i)
+    for (long j = lo[1]; j <= hi[1]; ++j)
+      for (long k = lo[2]; k <= hi[2]; ++k) {
+        const std::array<long, 3> n{i, j, k};
+        Vec3 x = Vec3::Zero();
+        for (int a = 0; a < dim; ++a) x[a] = origin[a] + (n[a] + 0.5) * L;
+        if (!region.contains(x) || !keep(x)) continue;
+        const double d = body_depth(b, dim, x);
+        if (d <= tol || d > layers * L + tol) continue;
+        const int layer = static_cast<int>(std::ceil(d / L - 1e-9));
+        P.push_back(x, v0, 0.0, layer <= 1 ? kBody : kBodyDummy, L, next_id++);
+      }
+}
+
+RigidBodies::RigidBodies(const std::vector<BodySpec>& specs, int dim)
+    : specs_(specs), dim_(dim), state_(specs.size()), reaction_(specs.size()) {
+  for (std::size_t b = 0; b < specs_.size(); ++b) {
+    const BodySpec& s = specs_[b];
+    state_[b].centre = s.shape == BodyShape::kBox ? Vec3(0.5 * (s.box.min + s.box.max)) : s.centre;
+    state_[b].velocity[dim - 1] = s.velocity;
+  }
+  reaction_args_.body_of = &body_of_;
+  reaction_args_.reaction = &reaction_;
+}
+
+void RigidBodies::identify(const Particles& all) {
+  std::vector<std::pair<int64_t, int32_t>> found;
+  for (std::size_t i = 0; i < all.size_all(); ++i) {
+    if (!is_body(all.kind[i])) continue;
+    for (std::size_t b = 0; b < specs_.size(); ++b)
+      if (inside_body(specs_[b], dim_, all.position[i])) {
+        found.emplace_back(all.id[i], static_cast<int32_t>(b));
+        break;
+      }
+  }
+  std::sort(found.begin(), found.end());
+  ids_.clear();
+  owner_.clear();
+  for (const auto& [id, b] : found) {
+    ids_.push_back(id);
+    owner_.push_back(b);
+  }
+}
+
+BodyReaction* RigidBodies::begin_step(const Particles& P) {
+  if (specs_.empty()) return nullptr;
+  body_of_.assign(P.size_all(), -1);
+  for (std::size_t i = 0; i < P.size_all(); ++i) {
+    if (!is_body(P.kind[i])) continue;
+    const auto it = std::lower_bound(ids_.begin(), ids_.end(), P.id[i]);
+    if (it != ids_.end() && *it == P.id[i]) body_of_[i] = owner_[it - ids_.begin()];
+  }
+  std::fill(reaction_.begin(), reaction_.end(), Vec3::Zero());
+  return &reaction_args_;
+}
+
+void RigidBodies::advance(MPI_Comm comm, double dt, const Vec3& gravity, int v, Particles& P) {
+  if (specs_.empty()) return;
+  const int n = static_cast<int>(3 * specs_.size());
+  std::vector<double> local(n), global(n);
+  for (std::size_t b = 0; b < specs_.size(); ++b)
+    for (int a = 0; a < 3; ++a) local[3 * b + a] = reaction_[b][a];
+  MPI_Allreduce(local.data(), global.data(), n, MPI_DOUBLE, MPI_SUM, comm);  // Eq 22
+  std::vector<double> dz(specs_.size(), 0.0);
+  for (std::size_t b = 0; b < specs_.size(); ++b) {
+    BodyState& s = state_[b];
+    s.force = Vec3(global[3 * b], global[3 * b + 1], global[3 * b + 2]);
+    if (specs_[b].motion == BodyMotion::kFixed) continue;
+    s.velocity[v] += dt * (gravity[v] + s.force[v] / specs_[b].mass);  // Eq 21, vertical
+    dz[b] = dt * s.velocity[v];
+    s.centre[v] += dz[b];
+  }
+  for (std::size_t i = 0; i < P.n_owned; ++i) {
+    const int32_t b = body_of_[i];
+    if (b < 0) continue;
+    P.velocity[i] = state_[b].velocity;
+    P.position[i][v] += dz[b];
+  }
+}
+
+void RigidBodies::declare(SeriesWriter& w, double interval) {
+  index_.clear();
+  for (const auto& s : specs_) index_.push_back(w.add_body(s.name, s.mass));
+  interval_ = interval;
+}
+
+void RigidBodies::sample(double t, SeriesWriter* w) {
+  if (specs_.empty()) return;
+  const double eps = 1e-12 * std::max(1.0, std::abs(t));
+  if (interval_ > 0 && t < next_ - eps) return;
+  while (interval_ > 0 && next_ <= t + eps) next_ += interval_;
+  if (!w) return;
+  for (std::size_t b = 0; b < specs_.size(); ++b) {
+    const BodyState& s = state_[b];
+    std::vector<double> row;
+    for (const Vec3* x : {&s.centre, &s.velocity, &s.force}) row.insert(row.end(), x->data(), x->data() + 3);
+    w->append(index_.at(b), t, row);
+  }
+}
+
+}  // namespace mrmps
