@@ -52,8 +52,8 @@ void append_body_particles(const BodySpec& b, int dim, const Vec3& origin, doubl
       }
 }
 
-RigidBodies::RigidBodies(const std::vector<BodySpec>& specs, int dim)
-    : specs_(specs), dim_(dim), state_(specs.size()), reaction_(specs.size()) {
+RigidBodies::RigidBodies(const std::vector<BodySpec>& specs, int dim, BodyForceMethod method)
+    : specs_(specs), dim_(dim), method_(method), state_(specs.size()), reaction_(specs.size()) {
   for (std::size_t b = 0; b < specs_.size(); ++b) {
     const BodySpec& s = specs_[b];
     state_[b].centre = s.shape == BodyShape::kBox ? Vec3(0.5 * (s.box.min + s.box.max)) : s.centre;
@@ -61,6 +61,8 @@ RigidBodies::RigidBodies(const std::vector<BodySpec>& specs, int dim)
   }
   reaction_args_.body_of = &body_of_;
   reaction_args_.reaction = &reaction_;
+  reaction_args_.symmetric = method == BodyForceMethod::kReactionSymmetric;
+  for (const auto& s : state_) centre0_.push_back(s.centre);
 }
 
 void RigidBodies::identify(const Particles& all) {
@@ -91,11 +93,31 @@ BodyReaction* RigidBodies::begin_step(const Particles& P) {
     if (it != ids_.end() && *it == P.id[i]) body_of_[i] = owner_[it - ids_.begin()];
   }
   std::fill(reaction_.begin(), reaction_.end(), Vec3::Zero());
-  return &reaction_args_;
+  return method_ == BodyForceMethod::kSurface ? nullptr : &reaction_args_;
 }
 
-void RigidBodies::advance(MPI_Comm comm, double dt, const Vec3& gravity, int v, Particles& P) {
+void RigidBodies::surface_force(const MpsModel& m, const Particles& P) {
+  for (std::size_t j = 0; j < P.n_owned; ++j) {
+    const int32_t b = body_of_[j];
+    if (b < 0 || P.kind[j] != kBody || !(P.pressure[j] > 0)) continue;
+    const double L = P.size[j], area = dim_ == 2 ? L : L * L;
+    const Vec3 x0 = P.position[j] - (state_[b].centre - centre0_[b]);  // in the body frame at t = 0
+    for (int a = 0; a < dim_; ++a)
+      for (const double sign : {-1.0, 1.0}) {
+        Vec3 n = Vec3::Zero();
+        n[a] = sign;
+        if (inside_body(specs_[b], dim_, x0 + L * n)) continue;  // an inner face
+        const double pf = std::max(0.0, P.pressure[j] + m.rho * m.gravity.dot(0.5 * L * n));
+        reaction_[b] -= pf * area * n;  // Eq 22: -P dS
+      }
+  }
+}
+
+void RigidBodies::advance(MPI_Comm comm, const MpsModel& m, double dt, Particles& P) {
   if (specs_.empty()) return;
+  if (method_ == BodyForceMethod::kSurface) surface_force(m, P);
+  const int v = dim_ - 1;
+  const Vec3& gravity = m.gravity;
   const int n = static_cast<int>(3 * specs_.size());
   std::vector<double> local(n), global(n);
   for (std::size_t b = 0; b < specs_.size(); ++b)

@@ -363,6 +363,12 @@ double body_volume(const BodySpec& b, int dim) {
 }
 
 void read_bodies(Config& c, CaseParams& p) {
+  const std::string method = c.get_string("body_force.method", "surface");
+  if (method != "surface" && method != "reaction" && method != "reaction_symmetric")
+    c.fail("body_force.method", "must be 'surface', 'reaction' or 'reaction_symmetric'");
+  p.body_force = method == "surface"    ? BodyForceMethod::kSurface
+                 : method == "reaction" ? BodyForceMethod::kReaction
+                                        : BodyForceMethod::kReactionSymmetric;
   std::set<std::string> names;
   const std::size_t n = c.count("bodies");
   for (std::size_t k = 0; k < n; ++k) {

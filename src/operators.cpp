@@ -96,7 +96,7 @@ void pressure_gradient(const MpsModel& m, const Particles& P, const NeighborList
       const Vec3 term = pair / (q.dist * q.dist) * W * A * q.r;
       s += term;
       if (split && (*bodies->body_of)[j] >= 0) {
-        sb[(*bodies->body_of)[j]] += term;
+        sb[(*bodies->body_of)[j]] += bodies->symmetric ? Vec3((p[j] + p[i]) / (q.dist * q.dist) * W * A * q.r) : term;
         touches = true;
       }
       if (m.gradient_correction) M += (c * W * A / (q.dist * q.dist)) * (q.r * q.r.transpose());

@@ -51,7 +51,7 @@ CellGrid search_grid(const CellGrid& domain_grid, double h) {
 
 Simulation::Simulation(MPI_Comm comm, const CaseParams& p, std::ostream& log)
     : comm_(comm), p_(p), log_(log), model_(MpsModel::from_case(p)), ppe_(comm), series_(p.out_dir),
-      probes_(p.probes), bodies_(p.bodies, p.dim) {
+      probes_(p.probes), bodies_(p.bodies, p.dim, p.body_force) {
   MPI_Comm_rank(comm_, &rank_);
   MPI_Comm_size(comm_, &nranks_);
   baseline_rss_kb_ = peak_rss_kb();
@@ -234,7 +234,7 @@ void Simulation::advance() {
     if (P.kind[i] == kFluid) P.position[i] += dt * P.velocity[i];
   wall_guard_count_ += apply_wall_guard(wall_guard_, P);
   // 5. Rigid bodies, Eqs 21-22: force summed over the ranks, vertical motion, particles moved.
-  bodies_.advance(comm_, dt, model_.gravity, p_.vertical(), P);
+  bodies_.advance(comm_, model_, dt, P);
   t_ += dt;
   ++step_;
   dt_ = next_dt();

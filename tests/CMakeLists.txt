@@ -91,10 +91,32 @@ set_tests_properties(run_failing_series PROPERTIES ENVIRONMENT "${MPI_TEST_ENV}"
 mrmps_check(check_failing_series run_failing_series ${CMAKE_CURRENT_SOURCE_DIR}/check_series.py failed
             ${RUNS}/run_failing_series --times 0 0.02 0.04)
 
-# Rank invariance: 30 steps at KSP rtol 1e-10, np 1, 2, 4; fields by particle id.
+# Rigid body (docs/numerics.md "Rigid bodies"). Free fall in air, fixed dt: the discrete
+# solution of the integrator to 1e-12 (measured: 0 for the recurrence, 1.5e-14 closed form).
+mrmps_run(run_body_fall_2d 1 ../tests/data/body_fall_2d.yaml)
+mrmps_check(check_body_fall_2d run_body_fall_2d ${CMAKE_CURRENT_SOURCE_DIR}/check_series.py fall
+            ${RUNS}/run_body_fall_2d --body B --dt 0.001)
+# A fixed box in the hydrostatic tank: the mean force over 0.1-0.2 s within 3% of rho g V
+# (measured +0.82%; 5-95 percentiles of the samples 48.1 .. 50.9 N against 49.05 N).
+mrmps_run(run_body_fixed_2d 1 body_fixed_2d.yaml time.end=0.2 output.interval=0.1)
+mrmps_check(check_body_fixed_2d run_body_fixed_2d ${CMAKE_CURRENT_SOURCE_DIR}/check_series.py buoyancy
+            ${RUNS}/run_body_fixed_2d --body box --volume 0.005 --from 0.1 --tol 0.03)
+# The same box neutrally buoyant (density 1000) released at rest: within 0.5 l0 over 0.5 s.
+# Fails (docs/validation.md), so it carries the validation label.
+mrmps_run(run_body_neutral_2d 1 body_fixed_2d.yaml time.end=0.5 output.interval=0.1 bodies.0.motion=vertical)
+mrmps_check(check_body_neutral_2d run_body_neutral_2d ${CMAKE_CURRENT_SOURCE_DIR}/check_series.py drift
+            ${RUNS}/run_body_neutral_2d --body box --max 0.0025)
+mrmps_label_validation(run_body_neutral_2d check_body_neutral_2d)
+
+# Rank invariance: 30 steps at KSP rtol 1e-10, np 1, 2, 4; fields by particle id, and the
+# series of two probes and of a fixed body in the water column. (A moving body agrees to
+# 1e-5 only: a body surface particle's PND crosses the free-surface threshold in one run and
+# not in the other; docs/numerics.md.)
 foreach(np 1 2 4)
   mrmps_run(run_invariance_np_${np} ${np} dambreak_2d.yaml particles.spacing=0.004 time.max_steps=30
-            output.interval=0 output.every_steps=30 -pressure_ksp_rtol 1e-10)
+            output.interval=0 output.every_steps=30 -pressure_ksp_rtol 1e-10
+            "probes=[{name: P1, position: [0.584, 0.012]}, {name: P2, position: [0.0, 0.1]}]"
+            "bodies=[{name: B, min: [0.06, 0.12], max: [0.10, 0.16], density: 1000, motion: fixed}]")
 endforeach()
 foreach(np 2 4)
   mrmps_check(check_invariance_np_${np} "run_invariance_np_1;run_invariance_np_${np}"
@@ -144,3 +166,10 @@ mrmps_bad(unwritable_output "key 'output.dir': cannot create output directory"
           ${CMAKE_SOURCE_DIR}/cases/hydrostatic_2d.yaml output.dir=/proc/mrmps_not_writable)
 mrmps_bad(unknown_petsc_option "unknown PETSc option.*-pressure_ksp_rtoll"
           ${CMAKE_SOURCE_DIR}/cases/hydrostatic_2d.yaml output.dir=${RUNS}/bad_petsc -pressure_ksp_rtoll 1e-3)
+mrmps_bad(body_density_and_mass "key 'bodies.0': give exactly one of 'density' and 'mass'"
+          ${CMAKE_SOURCE_DIR}/cases/hydrostatic_2d.yaml
+          "bodies=[{name: B, min: [0.1, 0.1], max: [0.2, 0.2], density: 500, mass: 2}]")
+mrmps_bad(probe_name_twice "key 'probes.1.name': the name 'a' is used twice"
+          ${CMAKE_SOURCE_DIR}/cases/hydrostatic_2d.yaml
+          "probes=[{name: a, position: [0.1, 0.1]}, {name: a, position: [0.2, 0.1]}]")
+mrmps_bad(body_shape "line 17.*key 'bodies.0.shape': must be 'box', 'cylinder' or 'sphere'" ${D}/bad_body_shape.yaml)

@@ -38,19 +38,26 @@ struct BodyState {
 /// The bodies of a run. The state is replicated on every rank.
 class RigidBodies {
  public:
-  RigidBodies(const std::vector<BodySpec>& specs, int dim);
+  RigidBodies(const std::vector<BodySpec>& specs, int dim, BodyForceMethod method = BodyForceMethod::kSurface);
 
   bool empty() const { return specs_.empty(); }
   /// Find each body's particles (kind body, inside its shape) in the initial particles.
   void identify(const Particles& all);
   /// Before the pressure gradient of a step: map local particles to bodies and clear the
-  /// reactions. Returns the reaction to pass to pressure_gradient (null without bodies).
+  /// reactions. Returns the reaction to pass to pressure_gradient (null without bodies, or
+  /// with body_force.method: surface).
   BodyReaction* begin_step(const Particles& P);
-  /// Eq 21 with the force of Eq 22 (local reactions summed over ranks, one MPI_Allreduce),
+  /// Eq 22 with body_force.method: surface, local sums over the owned surface particles:
+  /// F = -sum_j sum_faces P_f L^(D-1) n_f over the lattice faces of surface particle j that
+  /// do not touch another point of the body (the staircase surface of the lattice body),
+  /// P_f = P_j + rho g.(x_f - x_j) continued hydrostatically to the face centre x_f (as the
+  /// dummies are; 0 when P_j = 0).
+  void surface_force(const MpsModel& m, const Particles& P);
+  /// Eq 21 with the force of Eq 22 (local sums added over the ranks, one MPI_Allreduce),
   /// semi-implicit Euler like the fluid: v^{k+1} = v^k + dt (g + F^{k+1}/M) (vertical
   /// component), z^{k+1} = z^k + dt v^{k+1}. Owned body particles move rigidly with it.
   /// A fixed body keeps velocity 0; its force is still measured.
-  void advance(MPI_Comm comm, double dt, const Vec3& gravity, int vertical, Particles& P);
+  void advance(MPI_Comm comm, const MpsModel& m, double dt, Particles& P);
 
   /// Declare the body series in `w` (rank 0) and set the sampling interval.
   void declare(SeriesWriter& w, double interval);
@@ -65,6 +72,8 @@ class RigidBodies {
  private:
   std::vector<BodySpec> specs_;
   int dim_;
+  BodyForceMethod method_;
+  std::vector<Vec3> centre0_;    ///< centre at t = 0 (the body frame of the shape)
   std::vector<BodyState> state_;
   std::vector<int64_t> ids_;     ///< sorted ids of all body particles
   std::vector<int32_t> owner_;   ///< body of ids_[k]

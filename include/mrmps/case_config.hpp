@@ -96,6 +96,9 @@ struct ProbeSpec {
 enum class BodyShape { kBox, kCylinder, kSphere };
 enum class BodyMotion { kFixed, kVertical };
 
+/// How the force of Eq 22 is discretised (case key body_force.method, docs/numerics.md).
+enum class BodyForceMethod { kSurface, kReaction, kReactionSymmetric };
+
 /// A rigid body (case key bodies[]; method notes section 7, Eqs 21-22).
 struct BodySpec {
   std::string name;                 ///< bodies[].name: the group /bodies/<name> of series.h5
@@ -155,6 +158,7 @@ struct CaseParams {
   double progress_seconds = 5;     ///< output.progress_seconds (wall clock)
   std::vector<ProbeSpec> probes;   ///< probes[]
   std::vector<BodySpec> bodies;    ///< bodies[]
+  BodyForceMethod body_force = BodyForceMethod::kSurface;  ///< body_force.method: surface | reaction | reaction_symmetric
   double series_interval = 0;      ///< series.interval (simulated s; 0: every step)
   double reference_height = 0;     ///< series.reference_height H of P/(rho g H) (default: deepest fluid box)
   std::vector<std::pair<std::string, std::string>> petsc;  ///< petsc: block

@@ -83,9 +83,12 @@ void divergence(const MpsModel& m, const Particles& P, const NeighborList& nl,
 /// (the same pair pressure, size factor and corrective matrix as the gradient itself) add
 /// reaction[b] += (m_i / rho) (grad P)_i|_b: minus the pressure force those body particles
 /// exert on i (the force on i is -(m_i / rho) grad P).
+/// With `symmetric`, the body terms take the pair pressure P_i + P_j of Eq 18 whatever
+/// ppe.gradient is (body_force.method: reaction_symmetric, docs/numerics.md "Rigid bodies").
 struct BodyReaction {
   const std::vector<int32_t>* body_of = nullptr;  ///< per local particle: body index or -1
   std::vector<Vec3>* reaction = nullptr;          ///< per body, accumulated
+  bool symmetric = true;
 };
 
 /// Conservative pressure gradient of Eq 18 (Eq 5 for equal sizes) for every owned particle;
