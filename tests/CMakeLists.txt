@@ -112,11 +112,11 @@ mrmps_label_validation(run_body_neutral_2d check_body_neutral_2d)
 # series of two probes and of a fixed body in the water column. (A moving body agrees to
 # 1e-5 only: a body surface particle's PND crosses the free-surface threshold in one run and
 # not in the other; docs/numerics.md.)
+set(SERIES_OVERRIDES "probes=[{name: P1, position: [0.584, 0.012]}, {name: P2, position: [0.0, 0.1]}]"
+    "bodies=[{name: B, min: [0.06, 0.12], max: [0.10, 0.16], density: 1000, motion: fixed}]")
 foreach(np 1 2 4)
   mrmps_run(run_invariance_np_${np} ${np} dambreak_2d.yaml particles.spacing=0.004 time.max_steps=30
-            output.interval=0 output.every_steps=30 -pressure_ksp_rtol 1e-10
-            "probes=[{name: P1, position: [0.584, 0.012]}, {name: P2, position: [0.0, 0.1]}]"
-            "bodies=[{name: B, min: [0.06, 0.12], max: [0.10, 0.16], density: 1000, motion: fixed}]")
+            output.interval=0 output.every_steps=30 -pressure_ksp_rtol 1e-10 ${SERIES_OVERRIDES})
 endforeach()
 foreach(np 2 4)
   mrmps_check(check_invariance_np_${np} "run_invariance_np_1;run_invariance_np_${np}"
@@ -128,7 +128,7 @@ endforeach()
 # give the uniform run exactly (same particles, same sums, bitwise).
 mrmps_run(run_equal_size_zone 1 dambreak_2d.yaml particles.spacing=0.004 time.max_steps=30
           output.interval=0 output.every_steps=30 -pressure_ksp_rtol 1e-10
-          "resolution.zones=[{min: [0.0, 0.0], max: [0.288, 0.584], spacing: 0.004}]")
+          "resolution.zones=[{min: [0.0, 0.0], max: [0.288, 0.584], spacing: 0.004}]" ${SERIES_OVERRIDES})
 mrmps_check(check_equal_size_zone "run_invariance_np_1;run_equal_size_zone"
             ${CMAKE_CURRENT_SOURCE_DIR}/compare_fields.py ${RUNS}/run_invariance_np_1 ${RUNS}/run_equal_size_zone --rtol 0)
 # Rank invariance with interface pairs across rank boundaries: three levels, np 1, 2, 4.
