@@ -90,6 +90,16 @@ def main():
     for (te, de), s in zip(exp, sim_at):
         lines.append(f"| {te:.3f} | {de:.3f} | {s:.3f} | {100 * (s / de - 1):+.1f}% |" if np.isfinite(s)
                      else f"| {te:.3f} | {de:.3f} | (run ended) | |")
+    # Against the BEM and SPH curves of the same figure, on the simulated samples from 0.25 D
+    # (relative differences of small depths are noise of the digitised curves) to 1 D.
+    for which in ("BEM", "SPH"):
+        c = curve(a.validation, which)
+        sel = after & (depth <= 1.0) & (tau >= c[:, 0].min()) & (tau <= c[:, 0].max()) & (depth > 0.25)
+        if sel.any():
+            ref = np.interp(tau[sel], c[:, 0], c[:, 1])
+            lines.append(f"\nagainst {which} from 0.25 to 1 diameter: largest difference "
+                         f"{100 * np.max(np.abs(depth[sel] / ref - 1)):.1f}%, mean {100 * np.mean(depth[sel] / ref - 1):+.1f}% "
+                         f"({sel.sum()} samples)")
     if np.isfinite(errs).any():
         lines.append(f"\nlargest depth error up to one diameter: {100 * np.nanmax(np.abs(errs)):.1f}% "
                      f"({np.isfinite(errs).sum()} points)")
