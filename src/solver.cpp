@@ -333,6 +333,10 @@ void Simulation::summary() {
   double rss[2] = {peak_rss_kb(), peak_rss_kb() - baseline_rss_kb_}, sum[2] = {0, 0}, mx = 0;
   MPI_Reduce(rss, sum, 2, MPI_DOUBLE, MPI_SUM, 0, comm_);
   MPI_Reduce(&rss[0], &mx, 1, MPI_DOUBLE, MPI_MAX, 0, comm_);
+  const long long sent = static_cast<long long>(dom_->halo_sent());  // halo volume, for scripts/scaling
+  long long sent_sum = 0, sent_max = 0;
+  MPI_Reduce(&sent, &sent_sum, 1, MPI_LONG_LONG, MPI_SUM, 0, comm_);
+  MPI_Reduce(&sent, &sent_max, 1, MPI_LONG_LONG, MPI_MAX, 0, comm_);
   timers_.report(comm_, log_, step_);
   // Neighbour search cost of the last step: pairs found and candidates visited per particle.
   double nb[3] = {double(nl_.index.size()), double(nl_.visited), double(P_.n_owned)}, nb_sum[3] = {0, 0, 0};
@@ -359,6 +363,9 @@ void Simulation::summary() {
                 "start-up\n",
                 step_, t_, wall, rate, step_ > 0 ? double(ppe_iterations_) / step_ : 0.0, mx / 1024,
                 n > 0 ? sum[0] * 1024 / n : 0.0, n > 0 ? sum[1] * 1024 / n : 0.0);
+  log_ << line;
+  std::snprintf(line, sizeof line, "halo of the last step: %lld ghost particles sent (all ranks), %lld max per rank\n",
+                sent_sum, sent_max);
   log_ << line << "output: " << p_.out_dir << " (" << series_.count() << " field files; open "
        << p_.out_dir << "/fields.xmf in ParaView)\n"
        << std::flush;
