@@ -4,6 +4,9 @@ set -euo pipefail
 
 mrmps_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 export mrmps_root
+# Build directory (tests point it at their CMake build): the solver is $mrmps_build/mrmps.
+mrmps_build="$(realpath -m "${MRMPS_BUILD:-$mrmps_root/build}")"
+export mrmps_build
 
 MRMPS_DEBIAN_PACKAGES=(
   build-essential cmake ninja-build pkg-config
@@ -28,9 +31,9 @@ ensure_deps() {
     apt-get install -y --no-install-recommends "${missing[@]}"
 }
 
-# Configure (if needed) and build the solver; the binary is $mrmps_root/build/mrmps.
+# Configure (if needed) and build the solver; the binary is $mrmps_build/mrmps.
 ensure_build() {
-  local root="$mrmps_root" build="$mrmps_root/build"
+  local root="$mrmps_root" build="$mrmps_build"
   if [[ ! -f "$build/build.ninja" ]] || ! grep -q '^CMAKE_GENERATOR:INTERNAL=Ninja' "$build/CMakeCache.txt" 2>/dev/null; then
     cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release
   fi
@@ -46,10 +49,49 @@ mpi_env() {
   export OMPI_MCA_btl_vader_single_copy_mechanism=none
 }
 
+# mrmps_launch_prefix NP: sets the array MRMPS_LAUNCH to the command that starts NP ranks.
+# Inside a SLURM job (SLURM_JOB_ID set and srun present) that is srun, unless
+# MRMPS_LAUNCHER=mpirun; elsewhere mpirun, oversubscribed and unbound (shared machines).
+mrmps_launch_prefix() {
+  local np="$1" launcher="${MRMPS_LAUNCHER:-}"
+  if [[ -z "$launcher" ]]; then
+    launcher=mpirun
+    [[ -n "${SLURM_JOB_ID:-}" ]] && command -v srun > /dev/null && launcher=srun
+  fi
+  if [[ "$launcher" == srun ]]; then
+    read -r -a MRMPS_LAUNCH <<< "srun --ntasks=$np ${MRMPS_SRUN_FLAGS:-}"
+  else
+    MRMPS_LAUNCH=(mpirun -np "$np" --oversubscribe --bind-to none)
+  fi
+}
+
 # mrmps_mpirun NP cmd [args...]
 mrmps_mpirun() {
   local np="$1"; shift
-  mpirun -np "$np" --oversubscribe --bind-to none "$@"
+  mrmps_launch_prefix "$np"
+  "${MRMPS_LAUNCH[@]}" "$@"
+}
+
+# Load averages (1, 5, 15 min) as uptime prints them: recorded next to every timing.
+mrmps_load() { cut -d' ' -f1-3 /proc/loadavg; }
+
+# mrmps_bench_run NP STEPS OUTDIR LOG CASE [key=value ...] [-petsc_option value ...]
+# One timing run: STEPS steps (time.max_steps), no field output between the first and the last
+# state, solver output in LOG with '# command:' and '# load:' lines first (scripts/mrmps_log.py
+# reads them). Returns the solver's exit code. Used by scripts/bench, scripts/scaling, slurm/.
+mrmps_bench_run() {
+  local np="$1" steps="$2" outdir log case_file
+  outdir="$(realpath -m "$3")"; log="$(realpath -m "$4")"; case_file="$(realpath -m "$5")"; shift 5
+  case "$case_file" in "$mrmps_root"/*) case_file="${case_file#"$mrmps_root"/}" ;; esac  # short in the log
+  local bin="$mrmps_build/mrmps"
+  case "$bin" in "$mrmps_root"/*) bin="${bin#"$mrmps_root"/}" ;; esac
+  local cmd=("$bin" "$case_file" time.max_steps="$steps" output.interval=0 output.every_steps=0
+             output.dir="$outdir" "$@")
+  mkdir -p "$(dirname "$log")"
+  { echo "# command: mpirun -np $np ${cmd[*]}"; echo "# load: $(mrmps_load)"; echo "# host: $(hostname), $(nproc) cores"; } > "$log"
+  local rc=0
+  (cd "$mrmps_root" && mrmps_mpirun "$np" "${cmd[@]}") >> "$log" 2>&1 || rc=$?
+  return "$rc"
 }
 
 # mrmps_validation_run NP CASE OUTDIR [key=value ...]: one validation run of CASE into OUTDIR,
