@@ -173,3 +173,39 @@ mrmps_bad(probe_name_twice "key 'probes.1.name': the name 'a' is used twice"
           ${CMAKE_SOURCE_DIR}/cases/hydrostatic_2d.yaml
           "probes=[{name: a, position: [0.1, 0.1]}, {name: a, position: [0.2, 0.1]}]")
 mrmps_bad(body_shape "line 17.*key 'bodies.0.shape': must be 'box', 'cylinder' or 'sphere'" ${D}/bad_body_shape.yaml)
+
+
+# slurm/ jobs run locally, as `bash slurm/X.sbatch` with the SLURM variables set by hand
+# (slurm/README.md), on the 1341-particle dam break: the files they write are checked.
+set(SLURM_ENV ${MPI_TEST_ENV} MRMPS_BUILD=${CMAKE_BINARY_DIR} CASE=${CMAKE_SOURCE_DIR}/cases/dambreak_2d.yaml)
+set(CLEAN bash ${CMAKE_CURRENT_SOURCE_DIR}/run_clean.sh)
+set(CHECK_SLURM ${CMAKE_CURRENT_SOURCE_DIR}/check_slurm_runs.py)
+function(slurm_job name np script)  # extra environment in ARGN
+  add_test(NAME ${name} COMMAND ${CLEAN} ${RUNS}/${name} bash ${CMAKE_SOURCE_DIR}/slurm/${script})
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${SLURM_ENV};OUT=${RUNS}/${name};${ARGN}"
+                       FIXTURES_SETUP ${name} PROCESSORS ${np})
+endfunction()
+# Strong scaling in one job (ranks 1, 2 from SLURM_NTASKS = 2) and as a job array (task i: RANKS[i]).
+slurm_job(slurm_strong 2 strong_scaling.sbatch SLURM_NTASKS=2 STEPS=5 REPEAT=1 OVERRIDES=particles.spacing=0.008)
+mrmps_check(check_slurm_strong slurm_strong ${CHECK_SLURM} scaling ${RUNS}/slurm_strong --ranks 1,2 --particles 1341)
+add_test(NAME slurm_strong_array_0 COMMAND ${CLEAN} ${RUNS}/slurm_strong_array bash ${CMAKE_SOURCE_DIR}/slurm/strong_scaling.sbatch)
+add_test(NAME slurm_strong_array_1 COMMAND bash ${CMAKE_SOURCE_DIR}/slurm/strong_scaling.sbatch)
+foreach(t 0 1)
+  set_tests_properties(slurm_strong_array_${t} PROPERTIES PROCESSORS 2 ENVIRONMENT
+    "${SLURM_ENV};OUT=${RUNS}/slurm_strong_array;SLURM_NTASKS=2;SLURM_ARRAY_TASK_ID=${t};RANKS=1,2;STEPS=5;REPEAT=1;OVERRIDES=particles.spacing=0.008")
+endforeach()
+set_tests_properties(slurm_strong_array_0 PROPERTIES FIXTURES_SETUP slurm_strong_array_0)
+set_tests_properties(slurm_strong_array_1 PROPERTIES FIXTURES_REQUIRED slurm_strong_array_0 FIXTURES_SETUP slurm_strong_array)
+mrmps_check(check_slurm_strong_array slurm_strong_array ${CHECK_SLURM} scaling ${RUNS}/slurm_strong_array --ranks 1,2 --particles 1341)
+# Sweep: 2 values of ppe.gamma x 1 spacing, at 1 and at 2 ranks per task.
+set(SWEEP_SPEC "ppe.gamma=0.01,0.001 particles.spacing=0.008")
+foreach(np 1 2)
+  slurm_job(slurm_sweep_np_${np} ${np} sweep.sbatch NP=${np} "SWEEP=${SWEEP_SPEC}" "EXTRA=time.max_steps=5 output.interval=0")
+  mrmps_check(check_slurm_sweep_np_${np} slurm_sweep_np_${np} ${CHECK_SLURM} sweep ${RUNS}/slurm_sweep_np_${np}
+              --combos ${SWEEP_SPEC} --case ${CMAKE_SOURCE_DIR}/cases/dambreak_2d.yaml --ranks ${np} --steps 5)
+endforeach()
+# Restart chain: needs checkpoint/restart (branch 'restart'); skipped (exit 77) until mrmps accepts restart=.
+add_test(NAME slurm_restart_chain COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/restart_chain_test.sh $<TARGET_FILE:mrmps>
+         ${CMAKE_SOURCE_DIR} ${RUNS}/slurm_restart_chain 0.1)
+set_tests_properties(slurm_restart_chain PROPERTIES ENVIRONMENT "${MPI_TEST_ENV};MRMPS_BUILD=${CMAKE_BINARY_DIR}"
+                     PROCESSORS 2 SKIP_RETURN_CODE 77 LABELS needs_restart)
