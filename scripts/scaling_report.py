@@ -20,7 +20,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import mrmps_log  # noqa: E402
 
 STEP_PHASES = [p for p in mrmps_log.PHASES if p != "Output"]  # output is off during the steps
-COLUMNS = ["ranks", "repeat", "particles", "l0", "steps", "s_per_step"] + \
+COLUMNS = ["ranks", "repeat", "particles", "dim", "l0", "steps", "s_per_step"] + \
     [f"{mrmps_log.PHASE_KEYS[p]}_{s}_s_per_step" for p in STEP_PHASES for s in ("avg", "max")] + \
     ["ppe_it", "speedup", "efficiency", "rate", "b_per_particle", "b_per_particle_above", "halo_sent",
      "halo_sent_max", "oversubscribed", "load", "command"]
