@@ -88,7 +88,9 @@ mrmps_bench_run() {
   local cmd=("$bin" "$case_file" time.max_steps="$steps" output.interval=0 output.every_steps=0
              output.dir="$outdir" "$@")
   mkdir -p "$(dirname "$log")"
-  { echo "# command: mpirun -np $np ${cmd[*]}"; echo "# load: $(mrmps_load)"; echo "# host: $(hostname), $(nproc) cores"; } > "$log"
+  local env_note=""
+  [[ -n "${OMPI_MCA_mpi_yield_when_idle:-}" ]] && env_note="OMPI_MCA_mpi_yield_when_idle=$OMPI_MCA_mpi_yield_when_idle "
+  { echo "# command: ${env_note}mpirun -np $np ${cmd[*]}"; echo "# load: $(mrmps_load)"; echo "# host: $(hostname), $(nproc) cores"; } > "$log"
   local rc=0
   (cd "$mrmps_root" && mrmps_mpirun "$np" "${cmd[@]}") >> "$log" 2>&1 || rc=$?
   return "$rc"
