@@ -50,10 +50,20 @@ def parse_log(path):
          "command": _find(r"^# command: (.*)$", text, str, ""),
          "load": _find(r"^# load: (.*)$", text, str, "")}
     for name in PHASES:
-        m = re.search(r"^  " + name + r"\s+" + r"\s+".join([NUM] * 3) + r"\s+" + NUM + r"%\s+" + NUM, text, re.M)
         k = PHASE_KEYS[name]
-        mn, avg, mx = (float(m.group(i)) for i in (1, 2, 3)) if m else (float("nan"),) * 3
-        r[k + "_min_s"], r[k + "_avg_s"], r[k + "_max_s"] = mn, avg, mx
+        r[k + "_min_s"], r[k + "_avg_s"], r[k + "_max_s"] = (float("nan") if name != "Other" else 0.0,) * 3
+    # Every row of the phase table; a phase this parser does not know (added by a later solver)
+    # is counted in "other" (its min and max then bound the sum loosely).
+    table = text[text.find("Wall time per phase"):]
+    for m in re.finditer(r"^  (\S.*?)\s+" + r"\s+".join([NUM] * 3) + r"\s+" + NUM + r"%\s+" + NUM, table, re.M):
+        name, mn, avg, mx = m.group(1), float(m.group(2)), float(m.group(3)), float(m.group(4))
+        k = PHASE_KEYS.get(name, "other")
+        if k == "other":
+            r["other_min_s"] += mn
+            r["other_avg_s"] += avg
+            r["other_max_s"] += mx
+        else:
+            r[k + "_min_s"], r[k + "_avg_s"], r[k + "_max_s"] = mn, avg, mx
     # Seconds per time step of the loop: wall (which starts after set-up) minus the initial and
     # final field output, over the steps (outputs are off in between).
     out = r["output_max_s"] if r["output_max_s"] == r["output_max_s"] else 0.0

@@ -108,6 +108,29 @@ def project(f, itfit, net, N_strong, n_weak, ranks):
     return out
 
 
+def plot_iterations(paths, dims, png):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    for k, (path, dim) in enumerate(zip(paths, dims)):
+        for j, (pc, label) in enumerate((("hypre", "BoomerAMG"), ("gamg", "GAMG"))):
+            fit = fit_iterations(path, pc)
+            n = [p[0] for p in fit["points"]]
+            ax.plot(n, [p[1] for p in fit["points"]], "os"[j] + "-", color=f"C{2 * k + j}",
+                    label=f"{dim}D {label}: it ~ N^{fit['p']:.3f}")
+    ax.set_xscale("log")
+    ax.set_xlabel("particles N")
+    ax.set_ylabel("PPE iterations per step (CG, rtol 1e-8)")
+    ax.set_ylim(bottom=0)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    ax.set_title("PPE iterations against N (measured, 20 steps, 1 rank)", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(png, dpi=110)
+    print(f"plot: {png}")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--strong", action="append", required=True, help="scripts/scaling CSV (1-rank rows needed)")
@@ -117,7 +140,8 @@ def main():
     ap.add_argument("--allreduce", type=float, default=5e-6, help="allreduce latency per log2(R) [s]")
     ap.add_argument("--strong-n", type=float, action="append", help="particles of the strong projection, per case")
     ap.add_argument("--weak-n", type=float, default=5e4, help="particles per rank of the weak projection")
-    ap.add_argument("--png")
+    ap.add_argument("--png", help="plot of the projected efficiencies")
+    ap.add_argument("--ppe-png", help="plot of the measured PPE iterations against N, with the fits")
     a = ap.parse_args()
     net = {"latency": a.latency, "bandwidth": a.bandwidth, "allreduce": a.allreduce}
     ranks = [1, 64, 128, 256, 512, 1024]
@@ -145,6 +169,8 @@ def main():
             print(f"| {p['R']} | {1e3 * p['strong_T']:.2f} | {100 * p['strong_E']:.0f}% | {100 * p['strong_comm']:.0f}% | "
                   f"{1e3 * p['weak_T']:.1f} | {100 * p['weak_E']:.0f}% | {p['weak_it']:.1f} | {100 * p['weak_comm']:.0f}% |")
         print()
+    if a.ppe_png:
+        plot_iterations(a.ppe, [f["dim"] for f, _, _ in results], a.ppe_png)
     if a.png:
         import matplotlib
         matplotlib.use("Agg")
