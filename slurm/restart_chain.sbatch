@@ -18,7 +18,8 @@
 # (20), RESTART (checkpoint to start from; set by the chain for links after the first),
 # CHAIN_LINK (0, 1, ...: set by the chain), CHAIN_TERM_AFTER (seconds: SIGTERM after that long
 # in the first link; a local stand-in for the time limit, used by the test),
-# CHAIN_LOCAL (1: run the next link in this process instead of submitting it), MRMPS_BIN
+# CHAIN_SBATCH_FLAGS (more sbatch options for the next links, e.g. "--time=02:00:00
+# --partition=p"; --ntasks=NP is passed), CHAIN_LOCAL (1: run the next link in this process instead of submitting it), MRMPS_BIN
 # (MRMPS_BUILD/mrmps; MRMPS_BUILD defaults to build).
 # Exit code: 0 finished or resubmitted, 3 the solver failed, 4 an interrupted run left no
 # checkpoint, 5 MAX_LINKS reached.
@@ -85,12 +86,13 @@ unset CHAIN_TERM_AFTER  # the stand-in time limit ends the first link only
 if command -v sbatch > /dev/null && [[ "${CHAIN_LOCAL:-0}" != 1 ]]; then
   echo "restart_chain: submitting link $next from $latest"
   cd "${SLURM_SUBMIT_DIR:-$root}"
-  exec sbatch --export=ALL "$script"
+  read -r -a flags <<< "${CHAIN_SBATCH_FLAGS:-}"
+  exec sbatch --export=ALL --ntasks="$np" --job-name="${SLURM_JOB_NAME:-mrmps-chain}" "${flags[@]}" "$script"
 elif [[ "${CHAIN_LOCAL:-0}" == 1 ]]; then
   echo "restart_chain: running link $next from $latest here (CHAIN_LOCAL=1)"
   exec bash "$script"
 else
   echo "restart_chain: no sbatch here; the next link would be:"
-  echo "  CASE=$case_file OUTDIR=$outdir NP=$np RESTART=$latest CHAIN_LINK=$next sbatch --export=ALL $script"
+  echo "  CASE=$case_file OUTDIR=$outdir NP=$np RESTART=$latest CHAIN_LINK=$next sbatch --export=ALL --ntasks=$np ${CHAIN_SBATCH_FLAGS:+$CHAIN_SBATCH_FLAGS }$script"
   exit 0
 fi
