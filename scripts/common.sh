@@ -85,8 +85,10 @@ mrmps_bench_run() {
   case "$case_file" in "$mrmps_root"/*) case_file="${case_file#"$mrmps_root"/}" ;; esac  # short in the log
   local bin="$mrmps_build/mrmps"
   case "$bin" in "$mrmps_root"/*) bin="${bin#"$mrmps_root"/}" ;; esac
+  # No progress lines (output.progress_seconds): only the summary is read, and on main at
+  # a213d89 the progress line's collective count can deadlock when rank clocks disagree.
   local cmd=("$bin" "$case_file" time.max_steps="$steps" output.interval=0 output.every_steps=0
-             output.dir="$outdir" "$@")
+             output.progress_seconds=1e9 output.dir="$outdir" "$@")
   mkdir -p "$(dirname "$log")"
   local env_note=""
   [[ -n "${OMPI_MCA_mpi_yield_when_idle:-}" ]] && env_note="OMPI_MCA_mpi_yield_when_idle=$OMPI_MCA_mpi_yield_when_idle "
