@@ -200,7 +200,9 @@ mrmps_check(check_slurm_strong_array slurm_strong_array ${CHECK_SLURM} scaling $
 # Sweep: 2 values of ppe.gamma x 1 spacing, at 1 and at 2 ranks per task.
 set(SWEEP_SPEC "ppe.gamma=0.01,0.001 particles.spacing=0.008")
 foreach(np 1 2)
-  slurm_job(slurm_sweep_np_${np} ${np} sweep.sbatch NP=${np} "SWEEP=${SWEEP_SPEC}" "EXTRA=time.max_steps=5 output.interval=0")
+  # (no progress lines: their collective count can deadlock on main at a213d89 when rank clocks disagree)
+  slurm_job(slurm_sweep_np_${np} ${np} sweep.sbatch NP=${np} "SWEEP=${SWEEP_SPEC}"
+            "EXTRA=time.max_steps=5 output.interval=0 output.progress_seconds=1e9")
   mrmps_check(check_slurm_sweep_np_${np} slurm_sweep_np_${np} ${CHECK_SLURM} sweep ${RUNS}/slurm_sweep_np_${np}
               --combos ${SWEEP_SPEC} --case ${CMAKE_SOURCE_DIR}/cases/dambreak_2d.yaml --ranks ${np} --steps 5)
 endforeach()
