@@ -2,7 +2,7 @@
 """PROJECTION of mrmps' time per step to 64-1024 ranks from a model fitted to measured costs.
 
   scaling_model.py --strong CSV [--strong CSV ...] --ppe SWEEP_CSV [--ppe ...] [--png FILE]
-                   [--latency 2e-6] [--bandwidth 5e9] [--allreduce 5e-6]
+                   [--ppe-png FILE] [--scenario NAME:LATENCY:BANDWIDTH:ALLREDUCE ...]
 
 Inputs: scripts/scaling CSVs (the 1-rank rows give the per-particle cost of every phase; the
 multi-rank rows give the ghost counts) and slurm/sweep.sbatch CSVs of PPE iterations against
@@ -21,10 +21,11 @@ with N particles in D dimensions (n = N/R particles per rank):
   L(N) = log2(N / 100) / 1.5 + 1   AMG levels (coarsening ~2.8x per level, to ~100 rows)
   a(R) = allreduce * log2(R)       global reduction
   m = 2D neighbour ranks per rank (4 in 2D, 6 in 3D: face neighbours of a compact partition)
-Constants fitted: c_phase (s per particle per step, at 1 rank: the fastest repeat, since a
+Constants fitted (from the CSVs): c_phase (s per particle per step, at 1 rank: the fastest repeat, since a
 shared machine only adds time), c_it = solve time / (N it) at 1 rank, g. Assumed (not
 measurable on a 2-core shared machine): alpha (message latency), beta (bandwidth), the
-allreduce latency, E = 6 exchanges per step of b = 200 B per ghost (build_halo records plus
+allreduce latency (two scenarios, SCENARIOS: fast 2 us / 5 GB/s / 5 us, slow 20 us / 1 GB/s /
+30 us), E = 6 exchanges per step of b = 200 B per ghost (build_halo records plus
 velocity and pressure refreshes, src/solver.cpp), k_setup = 10 messages per AMG level.
 Not in the model: load imbalance (balance.threshold keeps it below 1.10: multiply by that),
 memory bandwidth shared by the cores of a node, the growth of AMG set-up and operator
@@ -125,73 +126,88 @@ def plot_iterations(paths, dims, png):
     ax.set_ylim(bottom=0)
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)
-    ax.set_title("PPE iterations against N (measured, 20 steps, 1 rank)", fontsize=9)
+    r0 = rows(paths[0])[0]
+    ax.set_title(f"PPE iterations against N (measured: first {r0['steps']} steps of the dam break, "
+                 f"{r0['ranks']} rank)", fontsize=9)
     fig.tight_layout()
     fig.savefig(png, dpi=110)
     print(f"plot: {png}")
+
+
+SCENARIOS = {"fast": (2e-6, 5e9, 5e-6), "slow": (2e-5, 1e9, 3e-5)}  # latency [s], bandwidth [B/s], allreduce [s]
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--strong", action="append", required=True, help="scripts/scaling CSV (1-rank rows needed)")
     ap.add_argument("--ppe", action="append", required=True, help="sweep CSV of PPE iterations, same order")
-    ap.add_argument("--latency", type=float, default=2e-6, help="point-to-point message latency [s]")
-    ap.add_argument("--bandwidth", type=float, default=5e9, help="bandwidth per rank [B/s]")
-    ap.add_argument("--allreduce", type=float, default=5e-6, help="allreduce latency per log2(R) [s]")
+    ap.add_argument("--scenario", action="append", metavar="NAME:LATENCY:BANDWIDTH:ALLREDUCE",
+                    help="network assumptions (default: fast:2e-6:5e9:5e-6 and slow:2e-5:1e9:3e-5)")
     ap.add_argument("--strong-n", type=float, action="append", help="particles of the strong projection, per case")
     ap.add_argument("--weak-n", type=float, default=5e4, help="particles per rank of the weak projection")
     ap.add_argument("--png", help="plot of the projected efficiencies")
     ap.add_argument("--ppe-png", help="plot of the measured PPE iterations against N, with the fits")
     a = ap.parse_args()
-    net = {"latency": a.latency, "bandwidth": a.bandwidth, "allreduce": a.allreduce}
+    scen = SCENARIOS if not a.scenario else {
+        x.split(":")[0]: tuple(float(v) for v in x.split(":")[1:]) for x in a.scenario}
     ranks = [1, 64, 128, 256, 512, 1024]
-    results = []
-    print(f"PROJECTION (model of scripts/scaling_model.py; latency {a.latency:g} s, bandwidth {a.bandwidth:g} B/s, "
-          f"allreduce {a.allreduce:g} s x log2 R)\n")
+    fits = []
+    print("PROJECTION (model of scripts/scaling_model.py; network scenarios: "
+          + "; ".join(f"{k}: latency {v[0]:g} s, bandwidth {v[1]:g} B/s, allreduce {v[2]:g} s x log2 R"
+                      for k, v in scen.items()) + ")\n")
     for k, (sc, pp) in enumerate(zip(a.strong, a.ppe)):
         f = fit_case(sc)
-        N = (a.strong_n or [])[k] if a.strong_n and k < len(a.strong_n) else (1e6 if f["dim"] == 2 else 1e7)
+        N = a.strong_n[k] if a.strong_n and k < len(a.strong_n) else (1e6 if f["dim"] == 2 else 1e7)
         print(f"{f['dim']}D, fitted to {os.path.basename(sc)} (1 rank, {f['N']} particles, {1e3 * f['t1']:.1f} ms/step, "
               f"load {f['load']}): " + ", ".join(f"c_{p} {1e9 * v:.0f} ns" for p, v in f["c"].items())
               + f", c_it {1e9 * f['c_it']:.0f} ns per particle per iteration; ghosts per rank G = {f['g']:.2f} "
-              f"n^{(f['dim'] - 1)}/{f['dim']}")
+              f"n^({f['dim'] - 1}/{f['dim']})")
         for pc in ("hypre", "gamg"):
             fit = fit_iterations(pp, pc)
             print(f"  it(N), {pc}: {fit['it0']:.2f} (N/{fit['N0']})^{fit['p']:.3f}  from "
                   + ", ".join(f"{n}: {i:.2f}" for n, i in fit["points"]))
         itfit = fit_iterations(pp, "hypre")
-        proj = project(f, itfit, net, N, a.weak_n, ranks)
-        results.append((f, N, proj))
-        print(f"\n| ranks | strong N = {N:.0e}: ms/step | efficiency | comm share | weak {a.weak_n:.0e}/rank: ms/step | "
-              "efficiency | PPE it | comm share |")
-        print("|---|---|---|---|---|---|---|---|")
-        for p in proj:
-            print(f"| {p['R']} | {1e3 * p['strong_T']:.2f} | {100 * p['strong_E']:.0f}% | {100 * p['strong_comm']:.0f}% | "
-                  f"{1e3 * p['weak_T']:.1f} | {100 * p['weak_E']:.0f}% | {p['weak_it']:.1f} | {100 * p['weak_comm']:.0f}% |")
+        fits.append((f, N, itfit))
+        print(f"\n| ranks | network | strong N = {N:.0e}: ms/step | efficiency | comm share | weak {a.weak_n:.0e}/rank: "
+              "ms/step | efficiency | PPE it | comm share |")
+        print("|---|---|---|---|---|---|---|---|---|")
+        for R in ranks:
+            for name, (lat, bw, ar) in scen.items():
+                p = project(f, itfit, {"latency": lat, "bandwidth": bw, "allreduce": ar}, N, a.weak_n, [R])[0]
+                print(f"| {R} | {name if R > 1 else '(none)'} | {1e3 * p['strong_T']:.2f} | {100 * p['strong_E']:.0f}% | "
+                      f"{100 * p['strong_comm']:.0f}% | {1e3 * p['weak_T']:.1f} | {100 * p['weak_E']:.0f}% | "
+                      f"{p['weak_it']:.1f} | {100 * p['weak_comm']:.0f}% |")
+                if R == 1:
+                    break  # no network at 1 rank
         print()
     if a.ppe_png:
-        plot_iterations(a.ppe, [f["dim"] for f, _, _ in results], a.ppe_png)
+        plot_iterations(a.ppe, [f["dim"] for f, _, _ in fits], a.ppe_png)
     if a.png:
         import matplotlib
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
+        import matplotlib.ticker
         fig, ax = plt.subplots(1, 2, figsize=(11, 4.2))
         R = [1, 2, 4, 8, 16, 32, 64, 128, 256, 512, 1024]
-        for f, N, _ in results:
-            itfit = fit_iterations(a.ppe[results.index((f, N, _))], "hypre")
-            proj = project(f, itfit, net, N, a.weak_n, R)
-            ax[0].plot(R, [100 * p["strong_E"] for p in proj], "o-", label=f"{f['dim']}D strong, N = {N:.0e}")
-            ax[1].plot(R, [100 * p["weak_E"] for p in proj], "s-", label=f"{f['dim']}D weak, {a.weak_n:.0e} per rank")
+        for k, (f, N, itfit) in enumerate(fits):
+            for name, (lat, bw, ar), ls in zip(scen, scen.values(), ["-", "--", ":", "-."]):
+                proj = project(f, itfit, {"latency": lat, "bandwidth": bw, "allreduce": ar}, N, a.weak_n, R)
+                ax[0].plot(R, [100 * p["strong_E"] for p in proj], "o" + ls, color=f"C{k}", ms=4,
+                           label=f"{f['dim']}D, N = {N:.0e}, {name} network")
+                ax[1].plot(R, [100 * p["weak_E"] for p in proj], "s" + ls, color=f"C{k}", ms=4,
+                           label=f"{f['dim']}D, {a.weak_n:.0e} per rank, {name} network")
         for x, t in zip(ax, ["strong", "weak"]):
             x.set_xscale("log", base=2)
+            x.xaxis.set_major_formatter(matplotlib.ticker.ScalarFormatter())
+            x.set_xticks(R[::2])
             x.set_xlabel("MPI ranks")
             x.set_ylabel(f"projected {t} efficiency [%]")
             x.axvspan(64, 1024, color="0.93")
             x.set_ylim(0, 105)
             x.grid(alpha=0.3)
-            x.legend(fontsize=8)
-        fig.suptitle("PROJECTION from a model fitted to 1-4 rank measurements on a shared 2-core machine "
-                     f"(assumed latency {a.latency:g} s, bandwidth {a.bandwidth:g} B/s); not measured", fontsize=9)
+            x.legend(fontsize=7, loc="lower left")
+        fig.suptitle("PROJECTION (not measured): model fitted to 1-4 rank runs on a shared 2-core machine, "
+                     "assumed networks (scripts/scaling_model.py)", fontsize=9)
         fig.tight_layout()
         fig.savefig(a.png, dpi=110)
         print(f"plot: {a.png}")
