@@ -154,7 +154,10 @@ def plot(runs, mode, cores, path, title):
     ax[2].set_ylabel("ms per step (average over ranks, median of repeats)")
     ax[2].legend(fontsize=8)
     over = f"; OVERSUBSCRIBED above {cores} ranks ({cores} cores)" if ranks[-1] > cores else ""
-    fig.suptitle(title + over, fontsize=10)
+    loads = [r["load1"] for r in runs if r["load1"] == r["load1"]]
+    load = f"\nload average (1 min) before the runs {min(loads):.1f}-{max(loads):.1f}; {len(runs)} runs, " \
+        "speed-up and efficiency within each repeat" if loads else ""
+    fig.suptitle(title + over + load, fontsize=10)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
 
