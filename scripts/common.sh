@@ -106,7 +106,7 @@ mrmps_validation_run() {
   mkdir -p "$(dirname "$outdir")"
   echo "running $(basename "$(dirname "$case_file")")/$(basename "$case_file") on $np rank(s) -> $outdir (log: $outdir.log)"
   local rc=0
-  (cd "$mrmps_root" && mrmps_mpirun "$np" "$mrmps_root/build/mrmps" "$case_file" output.dir="$outdir" "$@") \
+  (cd "$mrmps_root" && mrmps_mpirun "$np" "$mrmps_build/mrmps" "$case_file" output.dir="$outdir" "$@") \
     > "$outdir.log" 2>&1 || rc=$?
   if ((rc != 0)); then echo "run failed (exit $rc): see $outdir.log" >&2; tail -5 "$outdir.log" >&2; exit "$rc"; fi
   echo "$np" > "$outdir/ranks"
