@@ -34,7 +34,11 @@ def parse_log(path):
     """Dict of the summary of one run; raises ValueError when the log has no summary."""
     text = open(path, errors="replace").read()
     head = re.search(r"^mrmps \S+: case (\S+), (\d)D, (\d+) particles on (\d+) rank\(s\), l0 " + NUM, text, re.M)
-    steps = _find(r"^steps (\d+), simulated", text, int)
+    # Steps of this run: the phase table's count (after a restart the "steps N" line is the
+    # absolute step, the wall time and phases cover only this run's steps).
+    steps = _find(r"^Wall time per phase over \d+ rank\(s\), (\d+) steps", text, int)
+    if steps is None:
+        steps = _find(r"^steps (\d+), simulated", text, int)
     if not head or steps is None:
         raise ValueError(f"{path}: no mrmps summary (did the run fail? see the log)")
     r = {"log": path, "case": head.group(1), "dim": int(head.group(2)), "particles": int(head.group(3)),
