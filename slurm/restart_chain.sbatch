@@ -6,7 +6,8 @@
 #SBATCH --output=mrmps-chain-%j.out
 # A long run as a chain of jobs (slurm/README.md): 120 s before the time limit SLURM sends
 # SIGTERM to this script (--signal=B:TERM@120), which passes it to mrmps; mrmps writes a
-# checkpoint, OUTDIR/status = interrupted, exit 0; the script then submits itself again with
+# checkpoint, OUTDIR/status = interrupted, exit 0 (under mpirun the script sends SIGUSR1, which
+# mpirun passes on at once); the script then submits itself again with
 # restart=$(cat OUTDIR/checkpoints/latest). The chain ends when OUTDIR/status is finished (or
 # failed, or after MAX_LINKS jobs). Checkpoints every WALL_INTERVAL wall seconds as well
 # (checkpoint.wall_interval), so a node failure loses at most that much.
@@ -53,7 +54,15 @@ echo "  mpirun -np $np $solver_bin ${args[*]}"
 mrmps_launch_prefix "$np"
 "${MRMPS_LAUNCH[@]}" "$solver_bin" "${args[@]}" &
 solver=$!
-forward_term() { echo "restart_chain: SIGTERM: passing it to the solver (pid $solver)"; kill -TERM "$solver" 2>/dev/null || true; }
+# srun passes SIGTERM on to its tasks at once; Open MPI's mpirun (4.1) would give its ranks
+# only odls_base_sigkill_timeout (1 s) before SIGKILL, but passes SIGUSR1 on at once, which
+# mrmps treats like SIGTERM (docs/output.md, "Stop signals").
+stop_signal=TERM
+[[ "${MRMPS_LAUNCH[0]}" == mpirun ]] && stop_signal=USR1
+forward_term() {
+  echo "restart_chain: SIGTERM: passing SIG$stop_signal to the solver (pid $solver)"
+  kill -"$stop_signal" "$solver" 2>/dev/null || true
+}
 trap forward_term TERM INT
 timer=""
 if [[ -n "${CHAIN_TERM_AFTER:-}" ]]; then

@@ -208,6 +208,6 @@ foreach(np 1 2)
 endforeach()
 # Restart chain: needs checkpoint/restart (branch 'restart'); skipped (exit 77) until mrmps accepts restart=.
 add_test(NAME slurm_restart_chain COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/restart_chain_test.sh $<TARGET_FILE:mrmps>
-         ${CMAKE_SOURCE_DIR} ${RUNS}/slurm_restart_chain 0.1)
+         ${CMAKE_SOURCE_DIR} ${RUNS}/slurm_restart_chain 0.05)
 set_tests_properties(slurm_restart_chain PROPERTIES ENVIRONMENT "${MPI_TEST_ENV};MRMPS_BUILD=${CMAKE_BINARY_DIR}"
                      PROCESSORS 2 SKIP_RETURN_CODE 77 LABELS needs_restart)

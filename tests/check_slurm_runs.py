@@ -14,7 +14,7 @@
       per task with the swept values.
   check_slurm_runs.py chain OUT LOG --end T
       the chain log shows at least 2 links, the second restarted from the checkpoint named in
-      OUT/checkpoints/latest at that time; OUT/status is 'finished'; the last field file is at T.
+      OUT/checkpoints/latest at that time; OUT/status is 'finished'; field times increase, the last within one step after T.
 """
 import argparse
 import csv
@@ -115,7 +115,9 @@ def check_chain(a):
     expect(open(os.path.join(a.out, "status")).read().strip() == "finished", "status: finished")
     fields = sorted(glob.glob(os.path.join(a.out, "fields", "*.h5")))
     t = [float(h5py.File(f, "r").attrs["time"]) for f in fields]
-    expect(bool(t) and abs(t[-1] - a.end) < 1e-9 and t == sorted(set(t)), f"field times increasing to {a.end}: {t[-3:]}")
+    # The run stops at the first step at or past time.end; one step is < 5% of time.end here.
+    expect(bool(t) and a.end - 1e-9 <= t[-1] < 1.05 * a.end and t == sorted(set(t)),
+           f"field times increasing, the last at time.end = {a.end} (within one step): {t[-3:]}")
 
 
 def main():

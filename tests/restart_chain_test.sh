@@ -12,8 +12,9 @@ if grep -q "key 'restart': unknown key" <<< "$probe"; then
   exit 77
 fi
 rm -rf "$out" "$out.log"
+mkdir -p "$(dirname "$out")"
 CASE="$src/cases/dambreak_2d.yaml" OUTDIR="$out" NP=2 WALL_INTERVAL=0 MAX_LINKS=5 CHAIN_LOCAL=1 CHAIN_TERM_AFTER=2 \
-  OVERRIDES="particles.spacing=0.004 time.end=$end output.interval=0.02 output.progress_seconds=1e9" \
+  OVERRIDES="particles.spacing=0.008 time.end=$end output.interval=0.01 output.progress_seconds=1e9" \
   bash "$src/slurm/restart_chain.sbatch" 2>&1 | tee "$out.log"
 rc=${PIPESTATUS[0]}
 ((rc == 0)) || { echo "FAIL: the chain exited with $rc"; exit 1; }
