@@ -51,8 +51,11 @@ add_library(mrmps_core STATIC
   src/series.cpp
   src/probes.cpp
   src/body.cpp
+  src/checkpoint.cpp
+  src/run_control.cpp
   src/timers.cpp
   src/solver.cpp
+  src/solver_checkpoint.cpp
 )
 target_include_directories(mrmps_core PUBLIC include ${METIS_INCLUDE_DIR} ${HDF5_INCLUDE_DIRS})
 target_link_libraries(mrmps_core PUBLIC

@@ -538,6 +538,13 @@ CaseParams read_case(const std::string& file, const std::vector<std::string>& ov
 
   read_probes(c, p);
   read_bodies(c, p);
+  p.checkpoint_interval = c.get_double("checkpoint.interval", 0.0);
+  if (p.checkpoint_interval < 0) c.fail("checkpoint.interval", "must not be negative (0: off)");
+  p.checkpoint_wall_interval = c.get_double("checkpoint.wall_interval", 0.0);
+  if (p.checkpoint_wall_interval < 0) c.fail("checkpoint.wall_interval", "must not be negative (0: off)");
+  p.checkpoint_every_steps = c.get_int("checkpoint.every_steps", 0);
+  if (p.checkpoint_every_steps < 0) c.fail("checkpoint.every_steps", "must not be negative (0: off)");
+  p.restart = c.get_string("restart", "");
 
   p.petsc = c.get_map("petsc");
   c.check_unknown();

@@ -103,6 +103,16 @@ void Domain::partition(const std::vector<long>& counts) {
   build_neighbor_sets();
 }
 
+void Domain::set_cell_owners(std::vector<int> owners) {
+  if (static_cast<long>(owners.size()) != grid_.count())
+    throw RunError("set_cell_owners: " + std::to_string(owners.size()) + " owners for " +
+                   std::to_string(grid_.count()) + " cells");
+  for (int o : owners)
+    if (o < 0 || o >= size_) throw RunError("set_cell_owners: owner rank " + std::to_string(o) + " out of range");
+  cell_owner_ = std::move(owners);
+  build_neighbor_sets();
+}
+
 void Domain::build_neighbor_sets() {
   const long nc = grid_.count();
   std::vector<char> is_neighbor(size_, 0);

@@ -11,15 +11,14 @@
 #include <stdexcept>
 
 #include "mrmps/domain.hpp"
+#include "mrmps/hdf5_util.hpp"
 
 namespace mrmps {
-namespace {
 
 void h5check(herr_t e, const char* what) {
   if (e < 0) throw RunError(std::string("HDF5 error in ") + what);
 }
 
-/// Write a dataset of `cols` columns: global rows [offset, offset + n) from this rank.
 void write_dataset(hid_t file, const char* name, hid_t type, hsize_t total, hsize_t offset, hsize_t n,
                    hsize_t cols, const void* data) {
   const int rank = cols > 1 ? 2 : 1;
@@ -50,8 +49,6 @@ void write_attribute(hid_t loc, const char* name, hid_t type, const void* v) {
   H5Aclose(a);
   H5Sclose(space);
 }
-
-}  // namespace
 
 void commit_file(const std::string& tmp, const std::string& path) {
   if (std::rename(tmp.c_str(), path.c_str()) != 0) throw RunError("cannot rename " + tmp + " to " + path);
@@ -114,6 +111,13 @@ void FieldSeries::write(MPI_Comm comm, double time, long step, const Particles& 
   int rank;
   MPI_Comm_rank(comm, &rank);
   if (rank == 0) write_xdmf();
+}
+
+void FieldSeries::resume(MPI_Comm comm, std::vector<Entry> kept) {
+  entries_ = std::move(kept);
+  int rank;
+  MPI_Comm_rank(comm, &rank);
+  if (rank == 0 && !entries_.empty()) write_xdmf();
 }
 
 void FieldSeries::write_xdmf() const {

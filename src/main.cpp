@@ -2,8 +2,11 @@
 /// mrmps: multi-resolution improved MPS on MPI + PETSc.
 ///
 /// Usage: mrmps CASE.yaml [key=value ...] [PETSc options]
+/// Exit codes: 0 finished or interrupted by a signal (checkpoint written), 2 bad input,
+/// 3 the run failed (docs/output.md).
 /// Sample runs:
 ///   mpirun -np 2 build/mrmps cases/dambreak_2d.yaml
+///   mpirun -np 2 build/mrmps cases/dambreak_2d.yaml restart=runs/dambreak_2d/checkpoints/000400.h5
 ///   mpirun -np 4 build/mrmps cases/hydrostatic_2d.yaml time.end=0.2 output.dir=runs/h -pressure_pc_type gamg
 #include <petscsys.h>
 
@@ -21,12 +24,15 @@ namespace {
 const char* kUsage =
     "usage: mrmps CASE.yaml [key=value ...] [PETSc options]\n"
     "  key=value   override any case key, e.g. time.end=0.1 output.dir=runs/x\n"
+    "  restart=OUTDIR/checkpoints/NNNNNN.h5   continue a run from its checkpoint\n"
     "  -option v   PETSc options (win over the case file's petsc: block), e.g.\n"
     "              -pressure_ksp_rtol 1e-10 -pressure_pc_type gamg -log_view\n";
 
 /// Prepare the output directory on rank 0: create it, write the case and the resolved
-/// parameters. Returns an error message, empty on success.
-std::string prepare_output(const mrmps::CaseParams& p) {
+/// parameters, remove field files from output number `keep_fields` on (a fresh run: all;
+/// a restart: those after its checkpoint) and partial (.tmp) files; a fresh run also removes
+/// old checkpoints and status. Returns an error message, empty on success.
+std::string prepare_output(const mrmps::CaseParams& p, std::size_t keep_fields) {
   namespace fs = std::filesystem;
   std::error_code ec;
   fs::create_directories(fs::path(p.out_dir) / "fields", ec);
@@ -38,8 +44,26 @@ std::string prepare_output(const mrmps::CaseParams& p) {
     f << text;
     if (!f) return "key 'output.dir': output directory '" + p.out_dir + "' is not writable (" + path + ")";
   }
-  for (const auto& e : fs::directory_iterator(fs::path(p.out_dir) / "fields", ec))
-    if (e.path().extension() == ".h5" || e.path().extension() == ".tmp") fs::remove(e.path(), ec);
+  std::size_t kept = 0;
+  for (const auto& e : fs::directory_iterator(fs::path(p.out_dir) / "fields", ec)) {
+    const std::string stem = e.path().stem().string();
+    const bool numbered = !stem.empty() && stem.find_first_not_of("0123456789") == std::string::npos;
+    if (e.path().extension() == ".tmp" ||
+        (e.path().extension() == ".h5" && !(numbered && std::stoull(stem) < keep_fields)))
+      fs::remove(e.path(), ec);
+    else if (e.path().extension() == ".h5")
+      ++kept;
+  }
+  if (kept < keep_fields)
+    std::cout << "restart: " << keep_fields - kept << " of the " << keep_fields << " field files written before "
+              << "the checkpoint are not in " << p.out_dir << "/fields (another output.dir?); fields.xmf lists "
+              << "them all\n";
+  const fs::path ckpt = fs::path(p.out_dir) / "checkpoints";
+  for (const auto& e : fs::directory_iterator(ckpt, ec))
+    if (e.path().extension() == ".tmp" || (p.restart.empty() && (e.path().extension() == ".h5" ||
+                                                                  e.path().filename() == "latest")))
+      fs::remove(e.path(), ec);
+  if (p.restart.empty()) fs::remove(fs::path(p.out_dir) / "status", ec);
   return "";
 }
 
@@ -62,9 +86,11 @@ int main(int argc, char** argv) {
   char** pargv = petsc_argv.data();
   PetscCall(PetscInitialize(&pargc, &pargv, nullptr,
                             "mrmps: multi-resolution improved MPS (Tang, Wan et al. 2016)\n"));
+  mrmps::install_stop_handlers();  // after PETSc's: SIGTERM / SIGINT / SIGUSR1 stop after a step
   int rank = 0;
   MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
   int status = 0;
+  std::string out_dir;  // set once the output directory is prepared (for OUTDIR/status)
   if (case_file.empty()) {  // no case, or -h / --help first
     const bool help = argc > 1 && (std::string(argv[1]) == "-h" || std::string(argv[1]) == "--help");
     if (rank == 0) (help ? std::cout : std::cerr) << kUsage;
@@ -80,8 +106,15 @@ int main(int argc, char** argv) {
       PetscCall(PetscOptionsHasName(nullptr, nullptr, name.c_str(), &set));
       if (!set) PetscCall(PetscOptionsSetValue(nullptr, name.c_str(), value.empty() ? nullptr : value.c_str()));
     }
-    std::string err = rank == 0 ? prepare_output(p) : "";
-    mrmps::collective_error(PETSC_COMM_WORLD, err);
+    std::size_t keep_fields = 0;  // field outputs before the checkpoint (rank 0)
+    if (!p.restart.empty())
+      keep_fields = mrmps::inspect_checkpoint(PETSC_COMM_WORLD, p.restart, p, mrmps::case_cell_grid(p)).fields.size();
+    try {
+      mrmps::collective_error(PETSC_COMM_WORLD, rank == 0 ? prepare_output(p, keep_fields) : "");
+    } catch (const mrmps::RunError& e) {
+      throw mrmps::CaseError(e.what());  // bad input (output.dir): exit 2 like the others
+    }
+    out_dir = p.out_dir;
     if (rank == 0) std::cout << "output directory: " << p.out_dir << std::endl;
     mrmps::Simulation sim(PETSC_COMM_WORLD, p, std::cout);
     const auto unused = sim.pressure_solver().check_options();
@@ -90,12 +123,20 @@ int main(int argc, char** argv) {
       for (const auto& u : unused) msg += " " + u;
       throw mrmps::CaseError(msg + " (PETSc options of the pressure solver take the prefix -pressure_)");
     }
+    if (rank == 0) mrmps::write_status(out_dir, "running");
     status = sim.run();
+    if (rank == 0) mrmps::write_status(out_dir, status != 0 ? "failed" : sim.interrupted() ? "interrupted" : "finished");
   } catch (const mrmps::CaseError& e) {
     if (rank == 0) std::cerr << "mrmps: error: " << e.what() << "\n";
     status = 2;
   } catch (const mrmps::RunError& e) {
     if (rank == 0) std::cerr << "mrmps: error: " << e.what() << "\n";
+    if (rank == 0 && !out_dir.empty()) {
+      try {
+        mrmps::write_status(out_dir, "failed");
+      } catch (const mrmps::RunError&) {
+      }
+    }
     status = 3;
   }
   PetscFinalize();

@@ -66,6 +66,15 @@ Simulation::Simulation(MPI_Comm comm, const CaseParams& p, std::ostream& log)
 
   timers_.enter(kOther);
   const CellGrid grid = case_cell_grid(p);
+  search_grid_ = search_grid(grid, model_.re_lap(l_min_));
+  if (p.restart.empty()) initial_state(grid);
+  else restore(grid);  // src/solver_checkpoint.cpp
+  checkpoints_ = CheckpointSchedule(p.checkpoint_interval, p.checkpoint_wall_interval, p.checkpoint_every_steps);
+}
+
+void Simulation::initial_state(const CellGrid& grid) {
+  // Particles of the case geometry, METIS partition, halo, PND, initial pressure and dt.
+  const CaseParams& p = p_;
   Particles all = generate_particles(p);
   std::vector<long> counts(grid.count(), 0);
   for (std::size_t i = 0; i < all.size_all(); ++i) {
@@ -74,7 +83,6 @@ Simulation::Simulation(MPI_Comm comm, const CaseParams& p, std::ostream& log)
     ++counts[c];
   }
   dom_ = std::make_unique<Domain>(comm_, grid);
-  search_grid_ = search_grid(grid, model_.re_lap(l_min_));
   dom_->partition(counts);
   bodies_.identify(all);
   P_ = dom_->select_owned(all);
@@ -260,7 +268,8 @@ void Simulation::progress(bool force) {
   const long long n = global_count();
   if (rank_ != 0) return;
   const double wall = now - wall_start_;
-  const double eta = t_ > 0 ? wall / t_ * std::max(0.0, p_.t_end - t_) : 0;
+  const double run = t_ - first_time_;  // simulated by this process (after a restart: since it)
+  const double eta = run > 0 ? wall / run * std::max(0.0, p_.t_end - t_) : 0;
   char line[256];
   std::snprintf(line, sizeof line,
                 "step %7ld  t %.5f s  dt %.3e s  particles %lld  PPE %3d it (res %.2e, %lld rows)  wall %.1f s  "
@@ -279,11 +288,15 @@ int Simulation::run() {
          << " particles on " << nranks_ << " rank(s), l0 " << level_list() << " m, n0 " << model_.at_re.n0
          << ", end time " << p_.t_end << " s\n"
          << std::flush;
+  if (rank_ == 0 && !restart_note_.empty()) log_ << restart_note_ << std::flush;
+  checkpoints_.start(t_, wall_start_);
   int status = 0;
   try {
-    record_series();
-    write_output();
-    next_out_ = p_.out_interval;
+    if (p_.restart.empty()) {
+      record_series();
+      write_output();
+      next_out_ = p_.out_interval;
+    }
     const double eps = 1e-12 * std::max(1.0, p_.t_end);
     while (t_ < p_.t_end - eps && (p_.max_steps < 0 || step_ < p_.max_steps)) {
       advance();
@@ -294,9 +307,10 @@ int Simulation::run() {
         write_output();
         while (p_.out_interval > 0 && next_out_ <= t_ + eps) next_out_ += p_.out_interval;
       }
+      if (checkpoint_or_stop()) break;  // a stop signal: checkpoint written (solver_checkpoint.cpp)
       progress(false);
     }
-    if (last_out_step_ != step_) write_output();  // the final state, unless just written
+    if (!interrupted_ && last_out_step_ != step_) write_output();  // the final state, unless just written
     flush_series();
   } catch (const RunError& e) {
     timers_.enter(kOther);
@@ -333,7 +347,7 @@ void Simulation::summary() {
   double rss[2] = {peak_rss_kb(), peak_rss_kb() - baseline_rss_kb_}, sum[2] = {0, 0}, mx = 0;
   MPI_Reduce(rss, sum, 2, MPI_DOUBLE, MPI_SUM, 0, comm_);
   MPI_Reduce(&rss[0], &mx, 1, MPI_DOUBLE, MPI_MAX, 0, comm_);
-  timers_.report(comm_, log_, step_);
+  timers_.report(comm_, log_, step_ - first_step_);
   // Neighbour search cost of the last step: pairs found and candidates visited per particle.
   double nb[3] = {double(nl_.index.size()), double(nl_.visited), double(P_.n_owned)}, nb_sum[3] = {0, 0, 0};
   MPI_Reduce(nb, nb_sum, 3, MPI_DOUBLE, MPI_SUM, 0, comm_);
@@ -350,7 +364,7 @@ void Simulation::summary() {
          << " candidates visited per particle\n";
   if (rank_ != 0) return;
   char line[512];
-  const double rate = wall > 0 ? double(n) * step_ / wall / nranks_ : 0;
+  const double rate = wall > 0 ? double(n) * (step_ - first_step_) / wall / nranks_ : 0;
   std::snprintf(line, sizeof line,
                 "\nsteps %ld, simulated %.5f s, wall %.2f s\n"
                 "particle-steps per second per core: %.4g\n"
@@ -359,7 +373,11 @@ void Simulation::summary() {
                 "start-up\n",
                 step_, t_, wall, rate, step_ > 0 ? double(ppe_iterations_) / step_ : 0.0, mx / 1024,
                 n > 0 ? sum[0] * 1024 / n : 0.0, n > 0 ? sum[1] * 1024 / n : 0.0);
-  log_ << line << "output: " << p_.out_dir << " (" << series_.count() << " field files; open "
+  log_ << line;
+  if (first_step_ > 0)
+    log_ << "restarted at step " << first_step_ << ": " << step_ - first_step_
+         << " steps in this run (the times and rates above are over these)\n";
+  log_ << "output: " << p_.out_dir << " (" << series_.count() << " field files; open "
        << p_.out_dir << "/fields.xmf in ParaView)\n"
        << std::flush;
 }

@@ -15,7 +15,7 @@ set(MPIRUN_PRE ${MPIEXEC_PREFLAGS} --oversubscribe --bind-to none)
 
 add_executable(unit_tests test_main.cpp test_operators.cpp test_free_surface.cpp test_case_config.cpp
                test_collision.cpp test_multires.cpp
-               test_series.cpp)
+               test_series.cpp test_run_control.cpp)
 target_link_libraries(unit_tests PRIVATE mrmps_core GTest::gtest)
 target_compile_definitions(unit_tests PRIVATE MRMPS_CASES="${CMAKE_SOURCE_DIR}/cases")
 add_test(NAME unit_tests COMMAND unit_tests)
@@ -142,12 +142,12 @@ foreach(np 2 4)
               ${RUNS}/run_multires_invariance_np_${np} --rtol 1e-6)
 endforeach()
 
-# Bad input: non-zero exit and a message naming the key (and file, line) before any work.
+# Bad input: exit 2 and a message naming the key (and file, line) before any work.
 set(EXPECT ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh)
 set(D ${CMAKE_CURRENT_SOURCE_DIR}/data)
 function(mrmps_bad name regex)
   add_test(NAME bad_input_${name} COMMAND bash ${EXPECT} "${regex}" $<TARGET_FILE:mrmps> ${ARGN})
-  set_tests_properties(bad_input_${name} PROPERTIES ENVIRONMENT "${MPI_TEST_ENV}")
+  set_tests_properties(bad_input_${name} PROPERTIES ENVIRONMENT "${MPI_TEST_ENV};EXPECT_STATUS=2")
 endfunction()
 mrmps_bad(malformed_yaml "bad_malformed.yaml', line 7.*malformed YAML" ${D}/bad_malformed.yaml)
 mrmps_bad(unknown_key "line 15.*key 'time.ednd': unknown key" ${D}/bad_unknown_key.yaml)
@@ -173,3 +173,44 @@ mrmps_bad(probe_name_twice "key 'probes.1.name': the name 'a' is used twice"
           ${CMAKE_SOURCE_DIR}/cases/hydrostatic_2d.yaml
           "probes=[{name: a, position: [0.1, 0.1]}, {name: a, position: [0.2, 0.1]}]")
 mrmps_bad(body_shape "line 17.*key 'bodies.0.shape': must be 'box', 'cylinder' or 'sphere'" ${D}/bad_body_shape.yaml)
+
+# Checkpoint and restart (docs/output.md). 40 steps straight; 20 steps with a checkpoint at
+# step 20, then a restart from it to step 40 in the same directory: on the same rank count
+# every field output (steps 0, 10, ..., 40) is bitwise equal by particle id, and the series
+# continues (same files, fields.xmf, status). Restarted on 1 rank (METIS repartition), step 40
+# equals the straight run to the solver tolerance, as in the rank-invariance test.
+set(RESTART_KEYS particles.spacing=0.004 output.interval=0 output.every_steps=10 -pressure_ksp_rtol 1e-10)
+set(RESTART_FROM restart=${RUNS}/run_restart_first/checkpoints/000020.h5)
+mrmps_run(run_restart_straight 2 dambreak_2d.yaml ${RESTART_KEYS} time.max_steps=40)
+mrmps_run(run_restart_first 2 dambreak_2d.yaml ${RESTART_KEYS} time.max_steps=20 checkpoint.every_steps=20)
+mrmps_run(run_restart_second 2 dambreak_2d.yaml ${RESTART_KEYS} time.max_steps=40 ${RESTART_FROM}
+          output.dir=${RUNS}/run_restart_first)
+mrmps_run(run_restart_np_1 1 dambreak_2d.yaml ${RESTART_KEYS} time.max_steps=40 ${RESTART_FROM})
+set_tests_properties(run_restart_second run_restart_np_1 PROPERTIES FIXTURES_REQUIRED run_restart_first)
+mrmps_check(check_restart_exact "run_restart_straight;run_restart_second"
+            ${CMAKE_CURRENT_SOURCE_DIR}/compare_fields.py ${RUNS}/run_restart_straight ${RUNS}/run_restart_first --exact)
+mrmps_check(check_restart_dir run_restart_second ${CMAKE_CURRENT_SOURCE_DIR}/check_run_dir.py
+            ${RUNS}/run_restart_first --status finished --checkpoint --min-fields 5)
+mrmps_check(check_restart_np_1 "run_restart_straight;run_restart_np_1"
+            ${CMAKE_CURRENT_SOURCE_DIR}/compare_fields.py ${RUNS}/run_restart_straight ${RUNS}/run_restart_np_1 --rtol 1e-6)
+# The restart reports its checkpoint, step and time (its exit status is checked through
+# OUTDIR/status = finished by check_restart_dir: a pass regex replaces the exit-code test).
+set_tests_properties(run_restart_second PROPERTIES PASS_REGULAR_EXPRESSION
+                     "restart: from [^\n]*000020.h5, step 20, t 0.00945[^\n]*same partition")
+# Kill: SIGTERM to mpirun leaves a valid checkpoint that restarts; SIGKILL leaves every
+# completed output valid (tests/kill_run.sh).
+add_test(NAME kill_sigterm_sigkill COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_run.sh ${MPIEXEC_EXECUTABLE}
+         $<TARGET_FILE:mrmps> ${CMAKE_SOURCE_DIR}/cases/dambreak_2d.yaml ${RUNS}/kill ${PYTHON_FOR_TESTS}
+         ${CMAKE_CURRENT_SOURCE_DIR}/check_run_dir.py particles.spacing=0.008)
+set_tests_properties(kill_sigterm_sigkill PROPERTIES ENVIRONMENT "${MPI_TEST_ENV}" PROCESSORS 2)
+# A bad restart: exit 2 and a message naming the key before any work.
+set(CKPT20 ${RUNS}/run_restart_first/checkpoints/000020.h5)
+mrmps_bad(restart_missing "key 'restart': checkpoint '.*no_such_checkpoint.h5' does not exist"
+          ${CMAKE_SOURCE_DIR}/cases/dambreak_2d.yaml restart=${RUNS}/no_such_checkpoint.h5 output.dir=${RUNS}/bad_restart)
+mrmps_bad(restart_not_hdf5 "key 'restart': checkpoint '.*bad_malformed.yaml' cannot be opened as an HDF5 file"
+          ${CMAKE_SOURCE_DIR}/cases/dambreak_2d.yaml restart=${D}/bad_malformed.yaml output.dir=${RUNS}/bad_restart)
+mrmps_bad(restart_dimension "key 'restart': .*it is a checkpoint of a 2D case, this case is 3D"
+          ${CMAKE_SOURCE_DIR}/cases/hydrostatic_3d.yaml restart=${CKPT20} output.dir=${RUNS}/bad_restart)
+mrmps_bad(restart_grid "key 'restart': .*its cell grid differs from this case's"
+          ${CMAKE_SOURCE_DIR}/cases/dambreak_2d.yaml particles.spacing=0.008 restart=${CKPT20} output.dir=${RUNS}/bad_restart)
+set_tests_properties(bad_input_restart_dimension bad_input_restart_grid PROPERTIES FIXTURES_REQUIRED run_restart_first)

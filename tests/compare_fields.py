@@ -4,6 +4,8 @@
 Pressure: max |p_a - p_b| / max |p_a|; position: max |x_a - x_b| / max |x_a|. Both below --rtol.
 With series.h5 in both runs, also every probe pressure and body position, velocity and
 force series: max |a - b| / max |a| below --rtol, with the same times.
+--exact (restart on the same rank count): every field output of both runs, every dataset and
+the time and step attributes, bitwise equal after ordering by id; the same number of outputs.
 """
 import argparse
 import glob
@@ -16,7 +18,33 @@ ap = argparse.ArgumentParser()
 ap.add_argument("a")
 ap.add_argument("b")
 ap.add_argument("--rtol", type=float, default=1e-6)
+ap.add_argument("--exact", action="store_true", help="all outputs, all datasets, bitwise")
 args = ap.parse_args()
+
+
+def exact(a, b):
+    fa, fb = (sorted(glob.glob(d + "/fields/[0-9]*.h5")) for d in (a, b))
+    if not fa or len(fa) != len(fb):
+        print(f"FAIL: {len(fa)} outputs in {a}, {len(fb)} in {b}")
+        return False
+    ok = True
+    for pa, pb in zip(fa, fb):
+        with h5py.File(pa, "r") as f, h5py.File(pb, "r") as g:
+            oa, ob = np.argsort(f["id"][:], kind="stable"), np.argsort(g["id"][:], kind="stable")
+            bad = [k for k in sorted(set(f) | set(g)) if k not in f or k not in g or f[k].dtype != g[k].dtype
+                   or not np.array_equal(f[k][:][oa], g[k][:][ob])]
+            if f.attrs["step"] != g.attrs["step"] or f.attrs["time"] != g.attrs["time"]:
+                bad.append("step/time attributes")
+            print(f"{pa.split('/')[-1]}: step {f.attrs['step']}, t {f.attrs['time']:.6f}, {len(oa)} particles: "
+                  + ("bitwise equal" if not bad else "DIFFERENT: " + ", ".join(bad)))
+            ok = ok and not bad
+    return ok
+
+
+if args.exact:
+    good = exact(args.a, args.b)
+    print("PASS" if good else "FAIL")
+    sys.exit(0 if good else 1)
 
 
 def load(d):

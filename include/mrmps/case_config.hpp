@@ -161,6 +161,10 @@ struct CaseParams {
   BodyForceMethod body_force = BodyForceMethod::kSurface;  ///< body_force.method: surface | reaction | reaction_symmetric
   double series_interval = 0;      ///< series.interval (simulated s; 0: every step)
   double reference_height = 0;     ///< series.reference_height H of P/(rho g H) (default: deepest fluid box)
+  double checkpoint_interval = 0;  ///< checkpoint.interval (simulated seconds; 0: off)
+  double checkpoint_wall_interval = 0; ///< checkpoint.wall_interval (wall-clock seconds; 0: off)
+  long checkpoint_every_steps = 0; ///< checkpoint.every_steps (0: off)
+  std::string restart;             ///< restart: checkpoint file to continue from ("" : fresh run)
   std::vector<std::pair<std::string, std::string>> petsc;  ///< petsc: block
   std::string resolved_yaml;       ///< the resolved tree, for the output directory
   std::string case_text;           ///< the case file as given

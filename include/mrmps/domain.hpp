@@ -46,6 +46,11 @@ class Domain {
   /// Partition the cells with METIS_PartGraphKway on the cell graph (face neighbours),
   /// vertex weights = particle counts of `counts` (global, per cell). 1 rank: all cells own.
   void partition(const std::vector<long>& counts);
+  /// Owner rank of every cell.
+  const std::vector<int>& cell_owners() const { return cell_owner_; }
+  /// Replace the owner of every cell (same on all ranks) and rebuild the neighbour sets;
+  /// the caller then moves the particles (redistribute) and rebuilds the halo.
+  void set_cell_owners(std::vector<int> owners);
   /// Keep the particles of `all` that lie in this rank's cells (all ranks hold `all`).
   Particles select_owned(const Particles& all) const;
 

@@ -10,6 +10,7 @@
 
 #include "mrmps/body.hpp"
 #include "mrmps/case_config.hpp"
+#include "mrmps/checkpoint.hpp"
 #include "mrmps/collision.hpp"
 #include "mrmps/domain.hpp"
 #include "mrmps/free_surface.hpp"
@@ -19,6 +20,7 @@
 #include "mrmps/ppe.hpp"
 #include "mrmps/probes.hpp"
 #include "mrmps/series.hpp"
+#include "mrmps/run_control.hpp"
 #include "mrmps/timers.hpp"
 
 namespace mrmps {
@@ -30,13 +32,15 @@ CellGrid case_cell_grid(const CaseParams& p);
 /// finest pair radius), so fine particles do not scan the coarse radius.
 CellGrid search_grid(const CellGrid& domain_grid, double h);
 
-/// A run: particles distributed over the ranks of `comm`, advanced step by step.
+/// A run: particles distributed over the ranks of `comm`, advanced step by step. With
+/// p.restart set, the state is read from that checkpoint (checkpoint.hpp) instead.
 class Simulation {
  public:
   Simulation(MPI_Comm comm, const CaseParams& p, std::ostream& log);
 
-  /// Advance to time.end (or time.max_steps), writing outputs and progress.
-  /// Returns 0, or 3 after a RunError (message printed, state written to crash.h5).
+  /// Advance to time.end (or time.max_steps), writing outputs, checkpoints and progress.
+  /// Returns 0, or 3 after a RunError (message printed, state written to crash.h5). A stop
+  /// signal ends the run after the current step with a checkpoint (interrupted(), returns 0).
   int run();
   /// One time step (collective).
   void advance();
@@ -53,9 +57,15 @@ class Simulation {
   /// OUTDIR/series.h5 (rank 0, when the case has probes or bodies; else null).
   SeriesWriter* series_writer() { return writer_.get(); }
   long long global_count() const;
+  /// True when run() stopped on a signal (a checkpoint was written).
+  bool interrupted() const { return interrupted_; }
 
  private:
   double next_dt();
+  void initial_state(const CellGrid& grid);
+  void restore(const CellGrid& grid);
+  RunState run_state() const;
+  bool checkpoint_or_stop();
   void initial_hydrostatic_pressure();
   void extrapolate_wall_pressures();
   void refresh_neighbors();
@@ -94,6 +104,11 @@ class Simulation {
   double t_ = 0, dt_ = 0, next_out_ = 0, l_min_ = 0, p_ref_ = 0, dt_start_ = 0;
   long step_ = 0, last_out_step_ = -1;
   long long ppe_iterations_ = 0;
+  CheckpointSchedule checkpoints_;
+  std::string last_checkpoint_, restart_note_;
+  bool interrupted_ = false;
+  long first_step_ = 0;     ///< step this process started from (0, or the checkpoint's)
+  double first_time_ = 0;   ///< simulated time this process started from
   double wall_start_ = 0, last_progress_ = 0, baseline_rss_kb_ = 0;
 };
 

@@ -1,0 +1,107 @@
+/// @file solver_checkpoint.cpp
+/// The time loop's side of checkpoints (checkpoint.hpp) and stop signals (run_control.hpp):
+/// restore a run from a checkpoint, write one when due, stop cleanly on a signal.
+#include <cstdio>
+
+#include "mrmps/solver.hpp"
+
+namespace mrmps {
+
+RunState Simulation::run_state() const {
+  RunState r;
+  r.step = step_;
+  r.time = t_;
+  r.dt = dt_;
+  r.next_output = next_out_;
+  r.p_ref = p_ref_;
+  r.dt_start = dt_start_;
+  r.ppe_iterations = ppe_iterations_;
+  r.last_output_step = last_out_step_;
+  return r;
+}
+
+void Simulation::restore(const CellGrid& grid) {
+  // The state after the last step before the checkpoint: owned particles (same rank count:
+  // the saved blocks in their saved order, with the saved partition, so that the run goes on
+  // bitwise as it would have; otherwise a METIS partition of the saved particles), then the
+  // halo as at the end of Simulation::advance. No step is repeated.
+  const double wall0 = MPI_Wtime();
+  CheckpointData c = read_checkpoint(comm_, p_.restart);
+  dom_ = std::make_unique<Domain>(comm_, grid);
+  if (c.own_block) {
+    dom_->set_cell_owners(std::move(c.cell_owners));
+    P_ = std::move(c.particles);
+  } else {
+    std::vector<long> counts(grid.count(), 0);
+    for (std::size_t i = 0; i < c.particles.size_all(); ++i) {
+      const long cell = grid.cell_of(c.particles.position[i]);
+      if (cell < 0) throw RunError("checkpoint particle id " + std::to_string(c.particles.id[i]) + " lies outside the cell grid");
+      ++counts[cell];
+    }
+    dom_->partition(counts);
+    P_ = dom_->select_owned(c.particles);
+  }
+  c.particles = Particles();
+  timers_.enter(kHalo);
+  dom_->sort_by_cell(P_);  // a no-op on a saved block: it was saved sorted
+  dom_->build_halo(P_);
+  timers_.enter(kOther);
+  refresh_neighbors();
+  number_density(model_, P_, nl_, P_.number_density);
+
+  const RunState& r = c.info.run;
+  step_ = first_step_ = r.step;
+  t_ = first_time_ = r.time;
+  dt_ = r.dt;
+  next_out_ = r.next_output;
+  p_ref_ = r.p_ref;
+  dt_start_ = r.dt_start;
+  ppe_iterations_ = r.ppe_iterations;
+  last_out_step_ = r.last_output_step;
+  series_.resume(comm_, c.info.fields);  // fields.xmf from the outputs before the checkpoint
+  // series: resume(t_) after restart (rank 0: series.h5 keeps its rows with time <= t_).
+  // Bodies are refused by inspect_checkpoint: their state is not in the checkpoint yet.
+  if (rank_ == 0 && !p_.probes.empty()) {
+    writer_ = std::make_unique<SeriesWriter>(p_.out_dir + "/series.h5");
+    writer_->resume(t_);
+    const double H = p_.reference_height;
+    probes_.declare(*writer_, model_.rho * model_.gravity.norm() * H, H);
+  }
+
+  char line[512];
+  std::snprintf(line, sizeof line,
+                "restart: from %s, step %ld, t %.6f s, dt %.3e s (written by %d rank(s), %s); "
+                "%zu field outputs kept; read in %.3f s\n",
+                p_.restart.c_str(), step_, t_, dt_, c.info.nranks,
+                c.own_block ? "same partition and particle order" : "repartitioned with METIS",
+                c.info.fields.size(), MPI_Wtime() - wall0);
+  restart_note_ = line;
+}
+
+bool Simulation::checkpoint_or_stop() {
+  // One small allreduce per step: all ranks act on a signal or a wall-clock deadline together.
+  const RunControl c = agree_run_control(comm_, checkpoints_.due(t_, step_, MPI_Wtime()));
+  if (!c.checkpoint && c.signal == 0) return false;
+  {
+    ScopedPhase s(timers_, kOutput);
+    const double wall0 = MPI_Wtime();
+    last_checkpoint_ = write_checkpoint(comm_, p_, dom_->grid(), run_state(), series_.entries(), dom_->cell_owners(), P_);
+    checkpoints_.written(t_, MPI_Wtime());
+    if (rank_ == 0) {
+      char line[512];
+      std::snprintf(line, sizeof line, "checkpoint: step %ld, t %.6f s -> %s (%.3f s)\n", step_, t_,
+                    last_checkpoint_.c_str(), MPI_Wtime() - wall0);
+      log_ << line << std::flush;
+    }
+  }
+  if (c.signal == 0) return false;
+  interrupted_ = true;
+  if (rank_ == 0)
+    log_ << "\nmrmps: " << signal_name(c.signal) << " received: stopped after step " << step_ << " (t " << t_
+         << " s) with checkpoint " << last_checkpoint_ << "\n  continue with: mrmps " << p_.case_file
+         << " restart=" << last_checkpoint_ << " (and the same key=value overrides)\n"
+         << std::flush;
+  return true;
+}
+
+}  // namespace mrmps
