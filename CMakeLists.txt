@@ -43,6 +43,7 @@ add_library(mrmps_core STATIC
   src/kernel.cpp
   src/neighbor_search.cpp
   src/domain.cpp
+  src/balance.cpp
   src/operators.cpp
   src/free_surface.cpp
   src/collision.cpp

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <numeric>
 #include <sstream>
 
@@ -54,52 +55,58 @@ Domain::Domain(MPI_Comm comm, const CellGrid& grid) : comm_(comm), grid_(grid) {
   cell_owner_.assign(grid_.count(), 0);
 }
 
-void Domain::partition(const std::vector<long>& counts) {
+void Domain::partition(const std::vector<long>& work) { set_cell_owners(metis_parts(work)); }
+
+std::vector<int> Domain::metis_parts(const std::vector<long>& work) const {
   const long nc = grid_.count();
-  if (size_ > 1) {
-    std::vector<int> part(nc, 0);
-    if (rank_ == 0) {
-      // Cell graph in CSR form, face neighbours only.
-      std::vector<idx_t> xadj(nc + 1, 0), adjncy, vwgt(nc);
-      adjncy.reserve(nc * 2 * grid_.dim);
-      for (long c = 0; c < nc; ++c) {
-        const auto a = grid_.coords(c);
-        for (int d = 0; d < grid_.dim; ++d)
-          for (int s : {-1, 1}) {
-            auto b = a;
-            b[d] += s;
-            if (b[d] < 0 || b[d] >= grid_.n[d]) continue;
-            adjncy.push_back(static_cast<idx_t>(grid_.index(b)));
-          }
-        xadj[c + 1] = static_cast<idx_t>(adjncy.size());
-        vwgt[c] = static_cast<idx_t>(counts[c]);  // particle work of the cell
-      }
-      idx_t nvtxs = static_cast<idx_t>(nc), ncon = 1, nparts = size_, objval = 0;
-      idx_t options[METIS_NOPTIONS];
-      METIS_SetDefaultOptions(options);
-      options[METIS_OPTION_SEED] = 1;  // deterministic partitions
-      options[METIS_OPTION_CONTIG] = 1;
-      std::vector<idx_t> p(nc, 0);
-      int status = METIS_PartGraphKway(&nvtxs, &ncon, xadj.data(), adjncy.data(), vwgt.data(),
-                                       nullptr, nullptr, &nparts, nullptr, nullptr, options,
-                                       &objval, p.data());
-      if (status != METIS_OK) {
-        // Contiguity can fail on disconnected weights; retry without it.
-        options[METIS_OPTION_CONTIG] = 0;
-        status = METIS_PartGraphKway(&nvtxs, &ncon, xadj.data(), adjncy.data(), vwgt.data(),
-                                     nullptr, nullptr, &nparts, nullptr, nullptr, options,
-                                     &objval, p.data());
-      }
-      if (status != METIS_OK) part.assign(nc, -1);
-      else
-        for (long c = 0; c < nc; ++c) part[c] = static_cast<int>(p[c]);
+  std::vector<int> part(nc, 0);
+  if (size_ == 1) return part;
+  if (rank_ == 0) {
+    // Cell graph in CSR form, face neighbours only.
+    std::vector<idx_t> xadj(nc + 1, 0), adjncy, vwgt(nc);
+    adjncy.reserve(nc * 2 * grid_.dim);
+    for (long c = 0; c < nc; ++c) {
+      const auto a = grid_.coords(c);
+      for (int d = 0; d < grid_.dim; ++d)
+        for (int s : {-1, 1}) {
+          auto b = a;
+          b[d] += s;
+          if (b[d] < 0 || b[d] >= grid_.n[d]) continue;
+          adjncy.push_back(static_cast<idx_t>(grid_.index(b)));
+        }
+      xadj[c + 1] = static_cast<idx_t>(adjncy.size());
+      vwgt[c] = static_cast<idx_t>(work[c]);  // particle work of the cell
     }
-    MPI_Bcast(part.data(), static_cast<int>(nc), MPI_INT, 0, comm_);
-    if (part[0] < 0) throw RunError("METIS_PartGraphKway failed to partition the cell graph");
-    cell_owner_ = std::move(part);
-  } else {
-    cell_owner_.assign(nc, 0);
+    idx_t nvtxs = static_cast<idx_t>(nc), ncon = 1, nparts = size_, objval = 0;
+    idx_t options[METIS_NOPTIONS];
+    METIS_SetDefaultOptions(options);
+    options[METIS_OPTION_SEED] = 1;  // deterministic partitions
+    options[METIS_OPTION_CONTIG] = 1;
+    std::vector<idx_t> p(nc, 0);
+    int status = METIS_PartGraphKway(&nvtxs, &ncon, xadj.data(), adjncy.data(), vwgt.data(), nullptr, nullptr,
+                                     &nparts, nullptr, nullptr, options, &objval, p.data());
+    if (status != METIS_OK) {
+      // Contiguity can fail on disconnected weights; retry without it.
+      options[METIS_OPTION_CONTIG] = 0;
+      status = METIS_PartGraphKway(&nvtxs, &ncon, xadj.data(), adjncy.data(), vwgt.data(), nullptr, nullptr,
+                                   &nparts, nullptr, nullptr, options, &objval, p.data());
+    }
+    if (status != METIS_OK) part.assign(nc, -1);
+    else
+      for (long c = 0; c < nc; ++c) part[c] = static_cast<int>(p[c]);
   }
+  MPI_Bcast(part.data(), static_cast<int>(nc), MPI_INT, 0, comm_);
+  if (part[0] < 0) throw RunError("METIS_PartGraphKway failed to partition the cell graph");
+  return part;
+}
+
+void Domain::set_cell_owners(std::vector<int> owners) {
+  if (static_cast<long>(owners.size()) != grid_.count())
+    throw RunError("set_cell_owners: " + std::to_string(owners.size()) + " owners for " +
+                   std::to_string(grid_.count()) + " cells");
+  for (int o : owners)
+    if (o < 0 || o >= size_) throw RunError("set_cell_owners: owner rank " + std::to_string(o) + " out of range");
+  cell_owner_ = std::move(owners);
   build_neighbor_sets();
 }
 
@@ -182,6 +189,32 @@ std::vector<T> neighbor_exchange(MPI_Comm comm, const std::vector<int>& ranks,
   return recv;
 }
 
+/// Pack the owned particles with dest[i] >= 0 into send[dest[i]] and compact the others in
+/// place (their order kept); ghosts must have been dropped.
+std::vector<std::vector<ParticleRecord>> take_leavers(Particles& P, const std::vector<int>& dest,
+                                                      std::size_t nslots) {
+  std::vector<std::vector<ParticleRecord>> send(nslots);
+  std::size_t w = 0;
+  for (std::size_t i = 0; i < P.n_owned; ++i) {
+    if (dest[i] >= 0) {
+      send[dest[i]].push_back(pack_record(P, i));
+      continue;
+    }
+    if (w != i) {
+      P.position[w] = P.position[i];
+      P.velocity[w] = P.velocity[i];
+      P.pressure[w] = P.pressure[i];
+      P.kind[w] = P.kind[i];
+      P.size[w] = P.size[i];
+      P.id[w] = P.id[i];
+    }
+    ++w;
+  }
+  P.resize(w);
+  P.n_owned = w;
+  return send;
+}
+
 }  // namespace
 
 void Domain::migrate(Particles& P, long step) {
@@ -211,29 +244,49 @@ void Domain::migrate(Particles& P, long step) {
     dest[i] = static_cast<int>(it - neighbor_ranks_.begin());
   }
   collective_error(comm_, error);  // nothing has changed when this throws
-  // Second pass: pack leavers, compact the rest in place.
-  std::vector<std::vector<ParticleRecord>> send(nn);
-  std::size_t w = 0;
-  for (std::size_t i = 0; i < P.n_owned; ++i) {
-    if (dest[i] >= 0) {
-      send[dest[i]].push_back(pack_record(P, i));
-      continue;
-    }
-    if (w != i) {
-      P.position[w] = P.position[i];
-      P.velocity[w] = P.velocity[i];
-      P.pressure[w] = P.pressure[i];
-      P.kind[w] = P.kind[i];
-      P.size[w] = P.size[i];
-      P.id[w] = P.id[i];
-    }
-    ++w;
-  }
-  P.resize(w);
-  P.n_owned = w;
+  auto send = take_leavers(P, dest, nn);
   if (size_ == 1) return;
   const auto recv = neighbor_exchange(comm_, neighbor_ranks_, send, nullptr);
   for (const auto& r : recv) push_record(P, r);
+  P.n_owned = P.size_all();
+}
+
+void Domain::redistribute(Particles& P) {
+  P.drop_ghosts();
+  // Destination rank of every owned particle (-1 stays here).
+  std::vector<int> dest(P.n_owned, -1);
+  std::string error;
+  for (std::size_t i = 0; i < P.n_owned; ++i) {
+    const long c = grid_.cell_of(P.position[i]);
+    if (c < 0) {
+      error = "redistribute: particle id " + std::to_string(P.id[i]) + " lies outside the cell grid";
+      break;
+    }
+    if (cell_owner_[c] != rank_) dest[i] = cell_owner_[c];
+  }
+  collective_error(comm_, error);
+  auto send = take_leavers(P, dest, size_);
+  if (size_ == 1) return;
+  // Counts, then records, from every rank to every rank (in bytes).
+  const int rec = static_cast<int>(sizeof(ParticleRecord));
+  std::vector<int> scount(size_), rcount(size_), sdispl(size_ + 1, 0), rdispl(size_ + 1, 0);
+  for (int r = 0; r < size_; ++r) scount[r] = static_cast<int>(send[r].size()) * rec;
+  MPI_Alltoall(scount.data(), 1, MPI_INT, rcount.data(), 1, MPI_INT, comm_);
+  for (int r = 0; r < size_; ++r) {
+    sdispl[r + 1] = sdispl[r] + scount[r];
+    rdispl[r + 1] = rdispl[r] + rcount[r];
+  }
+  std::vector<char> sbuf(sdispl[size_]), rbuf(rdispl[size_]);
+  for (int r = 0; r < size_; ++r)
+    if (!send[r].empty()) std::memcpy(sbuf.data() + sdispl[r], send[r].data(), scount[r]);
+  MPI_Alltoallv(sbuf.data(), scount.data(), sdispl.data(), MPI_BYTE, rbuf.data(), rcount.data(), rdispl.data(),
+                MPI_BYTE, comm_);
+  const std::size_t nrecv = rbuf.size() / sizeof(ParticleRecord);
+  for (std::size_t k = 0; k < nrecv; ++k) {
+    ParticleRecord r;
+    std::memcpy(&r, rbuf.data() + k * sizeof(ParticleRecord), sizeof r);
+    push_record(P, r);
+  }
   P.n_owned = P.size_all();
 }
 

@@ -161,6 +161,9 @@ struct CaseParams {
   BodyForceMethod body_force = BodyForceMethod::kSurface;  ///< body_force.method: surface | reaction | reaction_symmetric
   double series_interval = 0;      ///< series.interval (simulated s; 0: every step)
   double reference_height = 0;     ///< series.reference_height H of P/(rho g H) (default: deepest fluid box)
+  double balance_threshold = 1.10; ///< balance.threshold (repartition when max/mean work exceeds it)
+  long balance_check_every = 20;   ///< balance.check_every (steps between checks; 0: never rebalance)
+  bool balance_skewed = false;     ///< balance.initial: "metis" | "slabs_skewed" (a bad start, for tests)
   std::vector<std::pair<std::string, std::string>> petsc;  ///< petsc: block
   std::string resolved_yaml;       ///< the resolved tree, for the output directory
   std::string case_text;           ///< the case file as given

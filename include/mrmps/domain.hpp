@@ -44,14 +44,27 @@ class Domain {
   Domain(MPI_Comm comm, const CellGrid& grid);
 
   /// Partition the cells with METIS_PartGraphKway on the cell graph (face neighbours),
-  /// vertex weights = particle counts of `counts` (global, per cell). 1 rank: all cells own.
-  void partition(const std::vector<long>& counts);
+  /// vertex weights = `work` (global, per cell; balance.hpp). 1 rank: all cells own.
+  void partition(const std::vector<long>& work);
+  /// METIS_PartGraphKway parts (0 .. nranks-1) of the cell graph with vertex weights `work`
+  /// (global, per cell); computed on rank 0 and broadcast (collective, deterministic).
+  /// Throws RunError when METIS fails. 1 rank: all zeros.
+  std::vector<int> metis_parts(const std::vector<long>& work) const;
+  /// Owner rank of every cell.
+  const std::vector<int>& cell_owners() const { return cell_owner_; }
+  /// Replace the owner of every cell (same on all ranks) and rebuild the neighbour sets;
+  /// the caller then moves the particles (redistribute) and rebuilds the halo.
+  void set_cell_owners(std::vector<int> owners);
   /// Keep the particles of `all` that lie in this rank's cells (all ranks hold `all`).
   Particles select_owned(const Particles& all) const;
 
   /// Send owned particles whose cell belongs to another rank to that rank; drops ghosts.
-  /// Throws RunError for a particle outside the grid or moved past a neighbour rank.
+  /// Neighbour ranks only: throws RunError for a particle outside the grid or moved past a
+  /// neighbour rank (a too large time step). After a new partition use redistribute.
   void migrate(Particles& P, long step);
+  /// Send every owned particle to the owner of its cell, whichever rank that is (all-to-all,
+  /// for a new partition: set_cell_owners); drops ghosts. Collective.
+  void redistribute(Particles& P);
   /// Order owned particles by cell (counting sort): memory locality for every loop.
   void sort_by_cell(Particles& P) const;
   /// Create ghosts: copies of owned particles in cells next to other ranks' cells.

@@ -4,6 +4,7 @@
 /// correction (Eqs 12-13), with migration and halo exchange between steps.
 #include <mpi.h>
 
+#include <fstream>
 #include <memory>
 #include <ostream>
 #include <string>
@@ -45,6 +46,8 @@ class Simulation {
   double time() const { return t_; }
   long step() const { return step_; }
   double dt() const { return dt_; }
+  /// Max / mean owned work over ranks after the last step (balance.hpp).
+  double imbalance() const { return imbalance_; }
   const PpeStats& last_ppe() const { return ppe_stats_; }
   const MpsModel& model() const { return model_; }
   const Domain& domain() const { return *dom_; }
@@ -59,6 +62,7 @@ class Simulation {
   void initial_hydrostatic_pressure();
   void extrapolate_wall_pressures();
   void refresh_neighbors();
+  void balance();
   void write_output();
   void progress(bool force);
   void summary();
@@ -94,6 +98,9 @@ class Simulation {
   double t_ = 0, dt_ = 0, next_out_ = 0, l_min_ = 0, p_ref_ = 0, dt_start_ = 0;
   long step_ = 0, last_out_step_ = -1;
   long long ppe_iterations_ = 0;
+  double imbalance_ = 1, max_imbalance_ = 1, rebalance_ms_ = 0;  ///< max/mean owned work (balance.hpp)
+  long rebalances_ = 0;
+  std::ofstream balance_csv_;  ///< rank 0: OUTDIR/balance.csv, one row per balance check
   double wall_start_ = 0, last_progress_ = 0, baseline_rss_kb_ = 0;
 };
 

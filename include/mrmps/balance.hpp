@@ -1,0 +1,65 @@
+#pragma once
+/// @file balance.hpp
+/// Dynamic load balance (issue 5): work per cell, imbalance over ranks, a METIS repartition
+/// relabelled to keep cells on their rank, and a deliberately bad initial partition for tests.
+///
+/// Work of a particle: 1 for every owned particle (neighbour search, PND, operators) plus 1
+/// for the kinds that can be PPE rows (fluid and the first wall layer), i.e. fluid and wall
+/// particles weigh 2, dummies 1. Imbalance = max over ranks of owned work / mean.
+#include <mpi.h>
+
+#include <string>
+#include <vector>
+
+#include "mrmps/domain.hpp"
+#include "mrmps/particles.hpp"
+
+namespace mrmps {
+
+/// Work weight of one particle of `kind` (see the file comment).
+inline long particle_work(int32_t kind) { return kind == kFluid || kind == kWall ? 2 : 1; }
+
+/// Work per cell of particles [0, n) of P, on this rank only (callers reduce over ranks).
+std::vector<long> cell_work(const CellGrid& g, const Particles& P, std::size_t n);
+/// Work of the particles this rank owns.
+long owned_work(const Particles& P);
+/// max / mean over ranks of `work` (collective; 1 when the mean is 0).
+double work_imbalance(MPI_Comm comm, long work);
+/// max / mean over parts of the work of cells assigned by `owner` (serial).
+double partition_imbalance(const std::vector<int>& owner, const std::vector<long>& work, int nparts);
+
+/// Overlap of two partitions: work (then cell count) of the cells that `owner` and
+/// `relabelled` give to the same rank.
+struct Overlap {
+  long work = 0, cells = 0;
+};
+Overlap partition_overlap(const std::vector<int>& owner, const std::vector<int>& relabelled,
+                          const std::vector<long>& work);
+
+/// Relabel the parts of `part` (0..nparts-1) as ranks so that the overlap with `old_owner`
+/// is large: greedy assignment on the nparts x nparts overlap matrix (work, then cells,
+/// then lowest labels), largest entry first, each part and rank used once. Returns the
+/// owner of every cell. Not the optimum in general (a 1/2-approximation of it).
+std::vector<int> remap_to_overlap(const std::vector<int>& old_owner, const std::vector<int>& part,
+                                  const std::vector<long>& work, int nparts);
+
+/// balance.initial: slabs_skewed. Slabs of whole cell columns along axis 0: rank 0 takes the
+/// first columns up to (1 + 1/nparts)/2 of the work (half way between its fair share and
+/// all of it: imbalance 1.5 at 2 ranks, 2.5 at 4), the other ranks split the rest evenly.
+std::vector<int> skewed_slab_owners(const CellGrid& g, const std::vector<long>& work, int nparts);
+
+/// What a rebalance did (on every rank).
+struct RebalanceReport {
+  bool moved = false;        ///< false: METIS found no partition better than the current one
+  double before = 1, after = 1;  ///< imbalance before and after (after = before if !moved)
+  double cells_moved = 0;    ///< fraction of occupied cells (work > 0) that changed rank
+  double work_moved = 0;     ///< fraction of the work that changed rank
+  double ms = 0;             ///< wall time, max over ranks
+};
+
+/// Repartition the cells with METIS on the current work per cell, relabel to overlap the
+/// current partition (remap_to_overlap), and when the imbalance improves move the particles
+/// (Domain::redistribute), sort them by cell and rebuild the halo. Collective; 1 rank: no-op.
+RebalanceReport rebalance(Domain& dom, Particles& P);
+
+}  // namespace mrmps

@@ -1,0 +1,148 @@
+/// @file balance.cpp
+/// Work per cell, imbalance, METIS repartition remapped to the old partition, skewed slabs.
+#include "mrmps/balance.hpp"
+
+#include <algorithm>
+#include <numeric>
+#include <tuple>
+
+namespace mrmps {
+
+std::vector<long> cell_work(const CellGrid& g, const Particles& P, std::size_t n) {
+  std::vector<long> w(g.count(), 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const long c = g.cell_of(P.position[i]);
+    if (c < 0) throw RunError("particle id " + std::to_string(P.id[i]) + " lies outside the cell grid");
+    w[c] += particle_work(P.kind[i]);
+  }
+  return w;
+}
+
+long owned_work(const Particles& P) {
+  long w = 0;
+  for (std::size_t i = 0; i < P.n_owned; ++i) w += particle_work(P.kind[i]);
+  return w;
+}
+
+namespace {
+
+double max_over_mean(const std::vector<long>& per_part) {
+  const long total = std::accumulate(per_part.begin(), per_part.end(), 0L);
+  if (total <= 0) return 1.0;
+  const long mx = *std::max_element(per_part.begin(), per_part.end());
+  return double(mx) * double(per_part.size()) / double(total);
+}
+
+}  // namespace
+
+double work_imbalance(MPI_Comm comm, long work) {
+  int size;
+  MPI_Comm_size(comm, &size);
+  std::vector<long> all(size);
+  MPI_Allgather(&work, 1, MPI_LONG, all.data(), 1, MPI_LONG, comm);
+  return max_over_mean(all);
+}
+
+double partition_imbalance(const std::vector<int>& owner, const std::vector<long>& work, int nparts) {
+  std::vector<long> per(nparts, 0);
+  for (std::size_t c = 0; c < owner.size(); ++c) per[owner[c]] += work[c];
+  return max_over_mean(per);
+}
+
+Overlap partition_overlap(const std::vector<int>& owner, const std::vector<int>& relabelled,
+                          const std::vector<long>& work) {
+  Overlap o;
+  for (std::size_t c = 0; c < owner.size(); ++c)
+    if (owner[c] == relabelled[c]) {
+      o.work += work[c];
+      ++o.cells;
+    }
+  return o;
+}
+
+std::vector<int> remap_to_overlap(const std::vector<int>& old_owner, const std::vector<int>& part,
+                                  const std::vector<long>& work, int nparts) {
+  // Overlap matrix: work and cells of new part p on old rank r.
+  const std::size_t np = nparts;
+  std::vector<Overlap> m(np * np);
+  for (std::size_t c = 0; c < part.size(); ++c) {
+    Overlap& o = m[part[c] * np + old_owner[c]];
+    o.work += work[c];
+    ++o.cells;
+  }
+  // Entries by decreasing (work, cells), ties by increasing (part, rank): deterministic.
+  std::vector<std::size_t> order(np * np);
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return std::tie(m[a].work, m[a].cells) > std::tie(m[b].work, m[b].cells);
+  });
+  std::vector<int> rank_of(np, -1);
+  std::vector<char> rank_used(np, 0);
+  for (std::size_t e : order) {
+    const std::size_t p = e / np, r = e % np;
+    if (rank_of[p] >= 0 || rank_used[r]) continue;
+    rank_of[p] = static_cast<int>(r);
+    rank_used[r] = 1;
+  }
+  std::vector<int> owner(part.size());
+  for (std::size_t c = 0; c < part.size(); ++c) owner[c] = rank_of[part[c]];
+  return owner;
+}
+
+std::vector<int> skewed_slab_owners(const CellGrid& g, const std::vector<long>& work, int nparts) {
+  std::vector<long> column(g.n[0], 0);
+  for (long c = 0; c < g.count(); ++c) column[g.coords(c)[0]] += work[c];
+  const double total = double(std::accumulate(column.begin(), column.end(), 0L));
+  const double share0 = 0.5 * (1.0 + 1.0 / nparts) * total;
+  const double share_rest = nparts > 1 ? (total - share0) / (nparts - 1) : 0.0;
+  // Column i goes to the rank whose share contains the work before it.
+  std::vector<int> column_owner(g.n[0], 0);
+  double before = 0;
+  for (long i = 0; i < g.n[0]; ++i) {
+    int r = 0;
+    if (before >= share0 && share_rest > 0) r = 1 + static_cast<int>((before - share0) / share_rest);
+    column_owner[i] = std::min(r, nparts - 1);
+    before += double(column[i]);
+  }
+  std::vector<int> owner(g.count());
+  for (long c = 0; c < g.count(); ++c) owner[c] = column_owner[g.coords(c)[0]];
+  return owner;
+}
+
+RebalanceReport rebalance(Domain& dom, Particles& P) {
+  RebalanceReport rep;
+  if (dom.nranks() == 1) return rep;
+  const double t0 = MPI_Wtime();
+  const int n = dom.nranks();
+  std::vector<long> work = cell_work(dom.grid(), P, P.n_owned);
+  MPI_Allreduce(MPI_IN_PLACE, work.data(), static_cast<int>(work.size()), MPI_LONG, MPI_SUM, dom.comm());
+  const std::vector<int>& old_owner = dom.cell_owners();
+  rep.before = rep.after = partition_imbalance(old_owner, work, n);
+  std::vector<int> owner = remap_to_overlap(old_owner, dom.metis_parts(work), work, n);
+  const double after = partition_imbalance(owner, work, n);
+  if (after < rep.before) {
+    long occupied = 0, cells_moved = 0, work_moved = 0, total = 0;
+    for (std::size_t c = 0; c < owner.size(); ++c) {
+      total += work[c];
+      if (work[c] == 0) continue;
+      ++occupied;
+      if (owner[c] != old_owner[c]) {
+        ++cells_moved;
+        work_moved += work[c];
+      }
+    }
+    rep.moved = true;
+    rep.after = after;
+    rep.cells_moved = occupied > 0 ? double(cells_moved) / occupied : 0.0;
+    rep.work_moved = total > 0 ? double(work_moved) / total : 0.0;
+    dom.set_cell_owners(std::move(owner));
+    dom.redistribute(P);
+    dom.sort_by_cell(P);
+    dom.build_halo(P);
+  }
+  const double ms = 1e3 * (MPI_Wtime() - t0);
+  MPI_Allreduce(&ms, &rep.ms, 1, MPI_DOUBLE, MPI_MAX, dom.comm());
+  return rep;
+}
+
+}  // namespace mrmps
