@@ -15,14 +15,14 @@ set(MPIRUN_PRE ${MPIEXEC_PREFLAGS} --oversubscribe --bind-to none)
 
 add_executable(unit_tests test_main.cpp test_operators.cpp test_free_surface.cpp test_case_config.cpp
                test_collision.cpp test_multires.cpp
-               test_series.cpp)
+               test_series.cpp test_balance.cpp)
 target_link_libraries(unit_tests PRIVATE mrmps_core GTest::gtest)
 target_compile_definitions(unit_tests PRIVATE MRMPS_CASES="${CMAKE_SOURCE_DIR}/cases")
 add_test(NAME unit_tests COMMAND unit_tests)
 set_tests_properties(unit_tests PROPERTIES ENVIRONMENT "${MPI_TEST_ENV}"
                      WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 
-add_executable(mpi_tests test_main.cpp test_ppe.cpp)
+add_executable(mpi_tests test_main.cpp test_ppe.cpp test_redistribute.cpp)
 target_link_libraries(mpi_tests PRIVATE mrmps_core GTest::gtest)
 target_compile_definitions(mpi_tests PRIVATE MRMPS_CASES="${CMAKE_SOURCE_DIR}/cases")
 foreach(np 1 2 4)
@@ -142,6 +142,19 @@ foreach(np 2 4)
               ${RUNS}/run_multires_invariance_np_${np} --rtol 1e-6)
 endforeach()
 
+# Load balance: a dam break started on a bad partition (rank 0 holds 5/8 of the work at 4
+# ranks) rebalances at the first check (step 20) below balance.threshold, and its fields at
+# step 60 equal those of a run on the METIS partition that never rebalances (KSP rtol 1e-10;
+# the partitions differ, so only the summation order of the PPE and operators differs).
+set(BALANCE_ARGS particles.spacing=0.004 time.max_steps=60 output.interval=0 output.every_steps=60
+    -pressure_ksp_rtol 1e-10)
+mrmps_run(run_balance_metis 4 dambreak_2d.yaml ${BALANCE_ARGS} balance.check_every=0)
+mrmps_run(run_balance_skewed 4 dambreak_2d.yaml ${BALANCE_ARGS} balance.initial=slabs_skewed balance.check_every=20)
+mrmps_check(check_balance_skewed run_balance_skewed ${CMAKE_CURRENT_SOURCE_DIR}/check_balance.py
+            ${RUNS}/run_balance_skewed --threshold 1.10 --first-check 20)
+mrmps_check(check_balance_fields "run_balance_metis;run_balance_skewed" ${CMAKE_CURRENT_SOURCE_DIR}/compare_fields.py
+            ${RUNS}/run_balance_metis ${RUNS}/run_balance_skewed --rtol 1e-6)
+
 # Bad input: non-zero exit and a message naming the key (and file, line) before any work.
 set(EXPECT ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.sh)
 set(D ${CMAKE_CURRENT_SOURCE_DIR}/data)
@@ -164,6 +177,8 @@ mrmps_bad(zone_face_off_lattice "key 'resolution.zones.0.max': zone face 0.155 a
 mrmps_bad(missing_case "case file '.*no_such_case.yaml': cannot be opened" ${D}/no_such_case.yaml)
 mrmps_bad(unwritable_output "key 'output.dir': cannot create output directory"
           ${CMAKE_SOURCE_DIR}/cases/hydrostatic_2d.yaml output.dir=/proc/mrmps_not_writable)
+mrmps_bad(balance_initial "command line override: key 'balance.initial': must be 'metis' or 'slabs_skewed'"
+          ${CMAKE_SOURCE_DIR}/cases/hydrostatic_2d.yaml balance.initial=slabs)
 mrmps_bad(unknown_petsc_option "unknown PETSc option.*-pressure_ksp_rtoll"
           ${CMAKE_SOURCE_DIR}/cases/hydrostatic_2d.yaml output.dir=${RUNS}/bad_petsc -pressure_ksp_rtoll 1e-3)
 mrmps_bad(body_density_and_mass "key 'bodies.0': give exactly one of 'density' and 'mass'"
