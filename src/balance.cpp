@@ -3,6 +3,7 @@
 #include "mrmps/balance.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <numeric>
 #include <tuple>
 
@@ -143,6 +144,55 @@ RebalanceReport rebalance(Domain& dom, Particles& P) {
   const double ms = 1e3 * (MPI_Wtime() - t0);
   MPI_Allreduce(&ms, &rep.ms, 1, MPI_DOUBLE, MPI_MAX, dom.comm());
   return rep;
+}
+
+LoadBalancer::LoadBalancer(const Domain& dom, const Particles& P, double threshold, long check_every,
+                           const std::string& out_dir)
+    : threshold_(threshold), check_every_(check_every), nranks_(dom.nranks()) {
+  imbalance_ = max_imbalance_ = work_imbalance(dom.comm(), owned_work(P));
+  if (dom.rank() == 0 && nranks_ > 1 && check_every_ > 0 && !out_dir.empty()) {
+    csv_.open(out_dir + "/balance.csv");
+    csv_ << "step,time,imbalance,rebalanced,imbalance_after,cells_moved,work_moved,ms\n" << std::flush;
+  }
+}
+
+void LoadBalancer::after_step(Domain& dom, Particles& P, long step, double t, std::ostream& log) {
+  imbalance_ = work_imbalance(dom.comm(), owned_work(P));
+  max_imbalance_ = std::max(max_imbalance_, imbalance_);
+  if (nranks_ == 1 || check_every_ <= 0 || step % check_every_ != 0) return;
+  RebalanceReport r;
+  r.before = r.after = imbalance_;
+  if (imbalance_ > threshold_) {
+    r = rebalance(dom, P);
+    imbalance_ = r.after;
+    if (r.moved) {
+      ++rebalances_;
+      total_ms_ += r.ms;
+    }
+    if (dom.rank() == 0) {
+      char line[256];
+      if (r.moved)
+        std::snprintf(line, sizeof line,
+                      "step %7ld  rebalance: imbalance %.3f -> %.3f, %.1f%% of occupied cells (%.1f%% of work) "
+                      "changed rank, %.1f ms\n",
+                      step, r.before, r.after, 100 * r.cells_moved, 100 * r.work_moved, r.ms);
+      else
+        std::snprintf(line, sizeof line, "step %7ld  rebalance: imbalance %.3f, METIS found no better partition\n",
+                      step, r.before);
+      log << line << std::flush;
+    }
+  }
+  if (csv_.is_open())
+    csv_ << step << ',' << t << ',' << r.before << ',' << (r.moved ? 1 : 0) << ',' << r.after << ','
+         << r.cells_moved << ',' << r.work_moved << ',' << r.ms << '\n'
+         << std::flush;
+}
+
+std::string LoadBalancer::summary() const {
+  char line[160];
+  std::snprintf(line, sizeof line, "load balance: max imbalance %.3f (max/mean work), %ld rebalance(s), %.1f ms each\n",
+                max_imbalance_, rebalances_, rebalances_ > 0 ? total_ms_ / rebalances_ : 0.0);
+  return line;
 }
 
 }  // namespace mrmps

@@ -85,11 +85,7 @@ Simulation::Simulation(MPI_Comm comm, const CaseParams& p, std::ostream& log)
   if (p.initial_hydrostatic) initial_hydrostatic_pressure();
   dt_ = next_dt();
   setup_series();
-  imbalance_ = max_imbalance_ = work_imbalance(comm_, owned_work(P_));
-  if (rank_ == 0 && nranks_ > 1 && p.balance_check_every > 0) {
-    balance_csv_.open(p.out_dir + "/balance.csv");
-    balance_csv_ << "step,time,imbalance,rebalanced,imbalance_after,cells_moved,work_moved,ms\n" << std::flush;
-  }
+  balancer_ = std::make_unique<LoadBalancer>(*dom_, P_, p.balance_threshold, p.balance_check_every, p.out_dir);
 }
 
 void Simulation::setup_series() {
@@ -246,41 +242,7 @@ void Simulation::advance() {
   dom_->migrate(P, step_);
   dom_->sort_by_cell(P);
   dom_->build_halo(P);
-  balance();
-}
-
-void Simulation::balance() {
-  // Imbalance of the owned work every step; every balance.check_every steps, a repartition
-  // when it exceeds balance.threshold (balance.hpp; 1 rank: imbalance 1, no checks).
-  imbalance_ = work_imbalance(comm_, owned_work(P_));
-  max_imbalance_ = std::max(max_imbalance_, imbalance_);
-  if (nranks_ == 1 || p_.balance_check_every <= 0 || step_ % p_.balance_check_every != 0) return;
-  RebalanceReport r;
-  r.before = r.after = imbalance_;
-  if (imbalance_ > p_.balance_threshold) {
-    r = rebalance(*dom_, P_);
-    imbalance_ = r.after;
-    if (r.moved) {
-      ++rebalances_;
-      rebalance_ms_ += r.ms;
-    }
-    if (rank_ == 0) {
-      char line[256];
-      if (r.moved)
-        std::snprintf(line, sizeof line,
-                      "step %7ld  rebalance: imbalance %.3f -> %.3f, %.1f%% of occupied cells (%.1f%% of work) "
-                      "changed rank, %.1f ms\n",
-                      step_, r.before, r.after, 100 * r.cells_moved, 100 * r.work_moved, r.ms);
-      else
-        std::snprintf(line, sizeof line, "step %7ld  rebalance: imbalance %.3f, METIS found no better partition\n",
-                      step_, r.before);
-      log_ << line << std::flush;
-    }
-  }
-  if (balance_csv_.is_open())
-    balance_csv_ << step_ << ',' << t_ << ',' << r.before << ',' << (r.moved ? 1 : 0) << ',' << r.after << ','
-                 << r.cells_moved << ',' << r.work_moved << ',' << r.ms << '\n'
-                 << std::flush;
+  balancer_->after_step(*dom_, P, step_, t_, log_);
 }
 
 void Simulation::write_output() {
@@ -302,7 +264,7 @@ void Simulation::progress(bool force) {
   std::snprintf(line, sizeof line,
                 "step %7ld  t %.5f s  dt %.3e s  particles %lld  imbalance %.3f  PPE %3d it (res %.2e, %lld rows)  "
                 "wall %.1f s  ETA %.1f s\n",
-                step_, t_, dt_, n, imbalance_, static_cast<int>(ppe_stats_.iterations), static_cast<double>(ppe_stats_.residual),
+                step_, t_, dt_, n, balancer_->imbalance(), static_cast<int>(ppe_stats_.iterations), static_cast<double>(ppe_stats_.residual),
                 static_cast<long long>(ppe_stats_.rows), wall, eta);
   log_ << line << std::flush;
 }
@@ -396,10 +358,7 @@ void Simulation::summary() {
                 "start-up\n",
                 step_, t_, wall, rate, step_ > 0 ? double(ppe_iterations_) / step_ : 0.0, mx / 1024,
                 n > 0 ? sum[0] * 1024 / n : 0.0, n > 0 ? sum[1] * 1024 / n : 0.0);
-  log_ << line;
-  std::snprintf(line, sizeof line, "load balance: max imbalance %.3f (max/mean work), %ld rebalance(s), %.1f ms each\n",
-                max_imbalance_, rebalances_, rebalances_ > 0 ? rebalance_ms_ / rebalances_ : 0.0);
-  log_ << line << "output: " << p_.out_dir << " (" << series_.count() << " field files; open "
+  log_ << line << balancer_->summary() << "output: " << p_.out_dir << " (" << series_.count() << " field files; open "
        << p_.out_dir << "/fields.xmf in ParaView)\n"
        << std::flush;
 }

@@ -8,6 +8,8 @@
 /// particles weigh 2, dummies 1. Imbalance = max over ranks of owned work / mean.
 #include <mpi.h>
 
+#include <fstream>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -61,5 +63,29 @@ struct RebalanceReport {
 /// current partition (remap_to_overlap), and when the imbalance improves move the particles
 /// (Domain::redistribute), sort them by cell and rebuild the halo. Collective; 1 rank: no-op.
 RebalanceReport rebalance(Domain& dom, Particles& P);
+
+/// The balance checks of a run (case keys balance.threshold, balance.check_every): the
+/// imbalance after every step, a rebalance at checks where it exceeds the threshold, one
+/// log line per rebalance, and OUTDIR/balance.csv (rank 0, one row per check).
+class LoadBalancer {
+ public:
+  /// `out_dir` empty: no balance.csv. Collective (measures the initial imbalance).
+  LoadBalancer(const Domain& dom, const Particles& P, double threshold, long check_every, const std::string& out_dir);
+  /// After the migration of step `step` (collective).
+  void after_step(Domain& dom, Particles& P, long step, double t, std::ostream& log);
+  double imbalance() const { return imbalance_; }          ///< after the last step
+  double max_imbalance() const { return max_imbalance_; }  ///< over the run, before rebalances
+  long rebalances() const { return rebalances_; }
+  /// "load balance: ..." summary line.
+  std::string summary() const;
+
+ private:
+  double threshold_;
+  long check_every_;
+  int nranks_;
+  double imbalance_ = 1, max_imbalance_ = 1, total_ms_ = 0;
+  long rebalances_ = 0;
+  std::ofstream csv_;
+};
 
 }  // namespace mrmps

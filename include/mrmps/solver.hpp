@@ -4,11 +4,11 @@
 /// correction (Eqs 12-13), with migration and halo exchange between steps.
 #include <mpi.h>
 
-#include <fstream>
 #include <memory>
 #include <ostream>
 #include <string>
 
+#include "mrmps/balance.hpp"
 #include "mrmps/body.hpp"
 #include "mrmps/case_config.hpp"
 #include "mrmps/collision.hpp"
@@ -47,7 +47,7 @@ class Simulation {
   long step() const { return step_; }
   double dt() const { return dt_; }
   /// Max / mean owned work over ranks after the last step (balance.hpp).
-  double imbalance() const { return imbalance_; }
+  double imbalance() const { return balancer_->imbalance(); }
   const PpeStats& last_ppe() const { return ppe_stats_; }
   const MpsModel& model() const { return model_; }
   const Domain& domain() const { return *dom_; }
@@ -62,7 +62,6 @@ class Simulation {
   void initial_hydrostatic_pressure();
   void extrapolate_wall_pressures();
   void refresh_neighbors();
-  void balance();
   void write_output();
   void progress(bool force);
   void summary();
@@ -98,9 +97,7 @@ class Simulation {
   double t_ = 0, dt_ = 0, next_out_ = 0, l_min_ = 0, p_ref_ = 0, dt_start_ = 0;
   long step_ = 0, last_out_step_ = -1;
   long long ppe_iterations_ = 0;
-  double imbalance_ = 1, max_imbalance_ = 1, rebalance_ms_ = 0;  ///< max/mean owned work (balance.hpp)
-  long rebalances_ = 0;
-  std::ofstream balance_csv_;  ///< rank 0: OUTDIR/balance.csv, one row per balance check
+  std::unique_ptr<LoadBalancer> balancer_;  ///< imbalance, rebalances (balance.hpp)
   double wall_start_ = 0, last_progress_ = 0, baseline_rss_kb_ = 0;
 };
 
