@@ -253,8 +253,12 @@ void Simulation::write_output() {
 }
 
 void Simulation::progress(bool force) {
+  // Rank 0's clock decides for all ranks: global_count() is collective, and ranks whose
+  // clocks cross progress_seconds in different steps would deadlock in it.
   const double now = MPI_Wtime();
-  if (!force && now - last_progress_ < p_.progress_seconds) return;
+  int due = force || now - last_progress_ >= p_.progress_seconds;
+  MPI_Bcast(&due, 1, MPI_INT, 0, comm_);
+  if (!due) return;
   last_progress_ = now;
   const long long n = global_count();
   if (rank_ != 0) return;
