@@ -119,7 +119,8 @@ RebalanceReport rebalance(Domain& dom, Particles& P) {
   MPI_Allreduce(MPI_IN_PLACE, work.data(), static_cast<int>(work.size()), MPI_LONG, MPI_SUM, dom.comm());
   const std::vector<int>& old_owner = dom.cell_owners();
   rep.before = rep.after = partition_imbalance(old_owner, work, n);
-  std::vector<int> owner = remap_to_overlap(old_owner, dom.metis_parts(work), work, n);
+  const std::vector<int> part = dom.metis_parts(work);
+  std::vector<int> owner = remap_to_overlap(old_owner, part, work, n);
   const double after = partition_imbalance(owner, work, n);
   if (after < rep.before) {
     long occupied = 0, cells_moved = 0, work_moved = 0, total = 0;
@@ -136,6 +137,7 @@ RebalanceReport rebalance(Domain& dom, Particles& P) {
     rep.after = after;
     rep.cells_moved = occupied > 0 ? double(cells_moved) / occupied : 0.0;
     rep.work_moved = total > 0 ? double(work_moved) / total : 0.0;
+    rep.work_moved_naive = total > 0 ? 1.0 - double(partition_overlap(old_owner, part, work).work) / total : 0.0;
     dom.set_cell_owners(std::move(owner));
     dom.redistribute(P);
     dom.sort_by_cell(P);
@@ -152,7 +154,7 @@ LoadBalancer::LoadBalancer(const Domain& dom, const Particles& P, double thresho
   imbalance_ = max_imbalance_ = work_imbalance(dom.comm(), owned_work(P));
   if (dom.rank() == 0 && nranks_ > 1 && check_every_ > 0 && !out_dir.empty()) {
     csv_.open(out_dir + "/balance.csv");
-    csv_ << "step,time,imbalance,rebalanced,imbalance_after,cells_moved,work_moved,ms\n" << std::flush;
+    csv_ << "step,time,imbalance,rebalanced,imbalance_after,cells_moved,work_moved,work_moved_naive,ms\n" << std::flush;
   }
 }
 
@@ -184,7 +186,7 @@ void LoadBalancer::after_step(Domain& dom, Particles& P, long step, double t, st
   }
   if (csv_.is_open())
     csv_ << step << ',' << t << ',' << r.before << ',' << (r.moved ? 1 : 0) << ',' << r.after << ','
-         << r.cells_moved << ',' << r.work_moved << ',' << r.ms << '\n'
+         << r.cells_moved << ',' << r.work_moved << ',' << r.work_moved_naive << ',' << r.ms << '\n'
          << std::flush;
 }
 

@@ -10,7 +10,6 @@
 #include <limits>
 #include <sstream>
 
-#include "mrmps/balance.hpp"
 #include "mrmps/geometry.hpp"
 
 namespace mrmps {
@@ -268,8 +267,8 @@ void Simulation::progress(bool force) {
   std::snprintf(line, sizeof line,
                 "step %7ld  t %.5f s  dt %.3e s  particles %lld  imbalance %.3f  PPE %3d it (res %.2e, %lld rows)  "
                 "wall %.1f s  ETA %.1f s\n",
-                step_, t_, dt_, n, balancer_->imbalance(), static_cast<int>(ppe_stats_.iterations), static_cast<double>(ppe_stats_.residual),
-                static_cast<long long>(ppe_stats_.rows), wall, eta);
+                step_, t_, dt_, n, balancer_->imbalance(), static_cast<int>(ppe_stats_.iterations),
+                static_cast<double>(ppe_stats_.residual), static_cast<long long>(ppe_stats_.rows), wall, eta);
   log_ << line << std::flush;
 }
 
@@ -362,8 +361,8 @@ void Simulation::summary() {
                 "start-up\n",
                 step_, t_, wall, rate, step_ > 0 ? double(ppe_iterations_) / step_ : 0.0, mx / 1024,
                 n > 0 ? sum[0] * 1024 / n : 0.0, n > 0 ? sum[1] * 1024 / n : 0.0);
-  log_ << line << balancer_->summary() << "output: " << p_.out_dir << " (" << series_.count() << " field files; open "
-       << p_.out_dir << "/fields.xmf in ParaView)\n"
+  log_ << line << balancer_->summary() << "output: " << p_.out_dir << " (" << series_.count()
+       << " field files; open " << p_.out_dir << "/fields.xmf in ParaView)\n"
        << std::flush;
 }
 

@@ -56,6 +56,7 @@ struct RebalanceReport {
   double before = 1, after = 1;  ///< imbalance before and after (after = before if !moved)
   double cells_moved = 0;    ///< fraction of occupied cells (work > 0) that changed rank
   double work_moved = 0;     ///< fraction of the work that changed rank
+  double work_moved_naive = 0;  ///< the same had METIS's part numbers been used as ranks
   double ms = 0;             ///< wall time, max over ranks
 };
 
