@@ -4,8 +4,9 @@
 /// relabelled to keep cells on their rank, and a deliberately bad initial partition for tests.
 ///
 /// Work of a particle: 1 for every owned particle (neighbour search, PND, operators) plus 1
-/// for the kinds that can be PPE rows (fluid and the first wall layer), i.e. fluid and wall
-/// particles weigh 2, dummies 1. Imbalance = max over ranks of owned work / mean.
+/// for the kinds that can be PPE rows (fluid, the first wall layer, body surfaces), i.e.
+/// fluid, wall and body-surface particles weigh 2, dummies 1.
+/// Imbalance = max over ranks of owned work / mean.
 #include <mpi.h>
 
 #include <fstream>
@@ -19,7 +20,7 @@
 namespace mrmps {
 
 /// Work weight of one particle of `kind` (see the file comment).
-inline long particle_work(int32_t kind) { return kind == kFluid || kind == kWall ? 2 : 1; }
+inline long particle_work(int32_t kind) { return kind == kFluid || is_wall_layer(kind) ? 2 : 1; }
 
 /// Work per cell of particles [0, n) of P, on this rank only (callers reduce over ranks).
 std::vector<long> cell_work(const CellGrid& g, const Particles& P, std::size_t n);
