@@ -69,6 +69,7 @@ Simulation::Simulation(MPI_Comm comm, const CaseParams& p, std::ostream& log)
   search_grid_ = search_grid(grid, model_.re_lap(l_min_));
   if (p.restart.empty()) initial_state(grid);
   else restore(grid);  // src/solver_checkpoint.cpp
+  balancer_ = std::make_unique<LoadBalancer>(*dom_, P_, p.balance_threshold, p.balance_check_every, p.out_dir);
   checkpoints_ = CheckpointSchedule(p.checkpoint_interval, p.checkpoint_wall_interval, p.checkpoint_every_steps);
 }
 
@@ -76,14 +77,10 @@ void Simulation::initial_state(const CellGrid& grid) {
   // Particles of the case geometry, METIS partition, halo, PND, initial pressure and dt.
   const CaseParams& p = p_;
   Particles all = generate_particles(p);
-  std::vector<long> counts(grid.count(), 0);
-  for (std::size_t i = 0; i < all.size_all(); ++i) {
-    const long c = grid.cell_of(all.position[i]);
-    if (c < 0) throw RunError("particle id " + std::to_string(all.id[i]) + " lies outside the cell grid");
-    ++counts[c];
-  }
+  const std::vector<long> work = cell_work(grid, all, all.size_all());  // all ranks hold `all`
   dom_ = std::make_unique<Domain>(comm_, grid);
-  dom_->partition(counts);
+  if (p.balance_skewed) dom_->set_cell_owners(skewed_slab_owners(grid, work, nranks_));
+  else dom_->partition(work);
   bodies_.identify(all);
   P_ = dom_->select_owned(all);
   all = Particles();
@@ -252,6 +249,7 @@ void Simulation::advance() {
   dom_->migrate(P, step_);
   dom_->sort_by_cell(P);
   dom_->build_halo(P);
+  balancer_->after_step(*dom_, P, step_, t_, log_);
 }
 
 void Simulation::write_output() {
@@ -262,8 +260,12 @@ void Simulation::write_output() {
 }
 
 void Simulation::progress(bool force) {
+  // Rank 0's clock decides for all ranks: global_count() is collective, and ranks whose
+  // clocks cross progress_seconds in different steps would deadlock in it.
   const double now = MPI_Wtime();
-  if (!force && now - last_progress_ < p_.progress_seconds) return;
+  int due = force || now - last_progress_ >= p_.progress_seconds;
+  MPI_Bcast(&due, 1, MPI_INT, 0, comm_);
+  if (!due) return;
   last_progress_ = now;
   const long long n = global_count();
   if (rank_ != 0) return;
@@ -272,10 +274,10 @@ void Simulation::progress(bool force) {
   const double eta = run > 0 ? wall / run * std::max(0.0, p_.t_end - t_) : 0;
   char line[256];
   std::snprintf(line, sizeof line,
-                "step %7ld  t %.5f s  dt %.3e s  particles %lld  PPE %3d it (res %.2e, %lld rows)  wall %.1f s  "
-                "ETA %.1f s\n",
-                step_, t_, dt_, n, static_cast<int>(ppe_stats_.iterations), static_cast<double>(ppe_stats_.residual),
-                static_cast<long long>(ppe_stats_.rows), wall, eta);
+                "step %7ld  t %.5f s  dt %.3e s  particles %lld  imbalance %.3f  PPE %3d it (res %.2e, %lld rows)  "
+                "wall %.1f s  ETA %.1f s\n",
+                step_, t_, dt_, n, balancer_->imbalance(), static_cast<int>(ppe_stats_.iterations),
+                static_cast<double>(ppe_stats_.residual), static_cast<long long>(ppe_stats_.rows), wall, eta);
   log_ << line << std::flush;
 }
 
@@ -377,7 +379,7 @@ void Simulation::summary() {
                 "start-up\n",
                 step_, t_, wall, rate, step_ > 0 ? double(ppe_iterations_) / step_ : 0.0, mx / 1024,
                 n > 0 ? sum[0] * 1024 / n : 0.0, n > 0 ? sum[1] * 1024 / n : 0.0);
-  log_ << line;
+  log_ << line << balancer_->summary();
   std::snprintf(line, sizeof line, "halo of the last step: %lld ghost particles sent (all ranks), %lld max per rank\n",
                 sent_sum, sent_max);
   log_ << line;

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "mrmps/solver.hpp"
+#include "mrmps/balance.hpp"
 
 namespace mrmps {
 
@@ -32,13 +33,7 @@ void Simulation::restore(const CellGrid& grid) {
     dom_->set_cell_owners(std::move(c.cell_owners));
     P_ = std::move(c.particles);
   } else {
-    std::vector<long> counts(grid.count(), 0);
-    for (std::size_t i = 0; i < c.particles.size_all(); ++i) {
-      const long cell = grid.cell_of(c.particles.position[i]);
-      if (cell < 0) throw RunError("checkpoint particle id " + std::to_string(c.particles.id[i]) + " lies outside the cell grid");
-      ++counts[cell];
-    }
-    dom_->partition(counts);
+    dom_->partition(cell_work(grid, c.particles, c.particles.size_all()));  // work weights, as at start
     P_ = dom_->select_owned(c.particles);
   }
   c.particles = Particles();

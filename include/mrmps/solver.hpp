@@ -8,6 +8,7 @@
 #include <ostream>
 #include <string>
 
+#include "mrmps/balance.hpp"
 #include "mrmps/body.hpp"
 #include "mrmps/case_config.hpp"
 #include "mrmps/checkpoint.hpp"
@@ -49,6 +50,8 @@ class Simulation {
   double time() const { return t_; }
   long step() const { return step_; }
   double dt() const { return dt_; }
+  /// Max / mean owned work over ranks after the last step (balance.hpp).
+  double imbalance() const { return balancer_->imbalance(); }
   const PpeStats& last_ppe() const { return ppe_stats_; }
   const MpsModel& model() const { return model_; }
   const Domain& domain() const { return *dom_; }
@@ -109,6 +112,7 @@ class Simulation {
   bool interrupted_ = false;
   long first_step_ = 0;     ///< step this process started from (0, or the checkpoint's)
   double first_time_ = 0;   ///< simulated time this process started from
+  std::unique_ptr<LoadBalancer> balancer_;  ///< imbalance, rebalances (balance.hpp)
   double wall_start_ = 0, last_progress_ = 0, baseline_rss_kb_ = 0;
 };
 
