@@ -137,6 +137,7 @@ void read_info(hid_t file, CheckpointInfo& c, bool parallel) {
   get_long("ppe_iterations", iters);
   r.ppe_iterations = iters;
   get_long("last_output_step", r.last_output_step);
+  r.bodies = read_doubles_attribute(file, "body_state");
   const long long k = dataset_rows(file, "field_time");
   if (k < 0 || dataset_rows(file, "field_count") != k) throw RunError("datasets field_time, field_count");
   std::vector<double> t(k);
@@ -149,9 +150,9 @@ void read_info(hid_t file, CheckpointInfo& c, bool parallel) {
 
 /// Why this case cannot continue from the open checkpoint `file` ("" when it can).
 std::string incompatibility(hid_t file, const CheckpointInfo& c, const CaseParams& p, const CellGrid& grid) {
-  if (!p.bodies.empty())
-    return "this case has bodies, whose state checkpoints do not hold yet (restart of cases with bodies "
-           "is not supported)";
+  if (c.run.bodies.size() != 9 * p.bodies.size())
+    return "it holds the state of " + std::to_string(c.run.bodies.size() / 9) + " bodies, this case has " +
+           std::to_string(p.bodies.size());
   if (c.dim != p.dim)
     return "it is a checkpoint of a " + std::to_string(c.dim) + "D case, this case is " + std::to_string(p.dim) + "D";
   double origin[3] = {0, 0, 0}, h = 0;
@@ -222,6 +223,8 @@ std::string write_checkpoint(MPI_Comm comm, const CaseParams& p, const CellGrid&
   write_array_attribute(file, "grid_origin", H5T_NATIVE_DOUBLE, 3, grid.origin.data());
   const std::vector<double> levels = p.levels();
   write_array_attribute(file, "levels", H5T_NATIVE_DOUBLE, levels.size(), levels.data());
+  if (!run.bodies.empty())
+    write_array_attribute(file, "body_state", H5T_NATIVE_DOUBLE, run.bodies.size(), run.bodies.data());
 
   // Particles: each rank's owned block, in its local order (rank order in the file).
   const std::size_t m = P.n_owned;

@@ -2,6 +2,8 @@
 /// Pressure probes: kernel-weighted mean pressure of nearby fluid (method notes section 8).
 #include "mrmps/probes.hpp"
 
+#include <cmath>
+
 namespace mrmps {
 
 void probe_sums(const MpsModel& m, const Particles& P, const std::vector<Vec3>& points, std::vector<double>& sums) {
@@ -42,6 +44,13 @@ void ProbeSet::sample(MPI_Comm comm, const MpsModel& m, const Particles& P, doub
   if (!w) return;
   for (std::size_t q = 0; q < due.size(); ++q)
     w->append(index_.at(due[q]), t, {probe_pressure(global[2 * q], global[2 * q + 1])});
+}
+
+void ProbeSet::resume(double t) {
+  for (std::size_t k = 0; k < specs_.size(); ++k) {
+    const double dt = specs_[k].interval;
+    next_[k] = dt > 0 ? dt * (std::floor(t / dt + 1e-9) + 1) : 0;
+  }
 }
 
 }  // namespace mrmps

@@ -253,6 +253,12 @@ void Simulation::advance() {
 }
 
 void Simulation::write_output() {
+  // number_density and free_surface are per-step work fields that migration and the sort
+  // by cell do not carry: recompute them for the positions being written (the next step
+  // recomputes them anyway, so the run is unchanged).
+  refresh_neighbors();
+  number_density(model_, P_, nl_, P_.number_density);
+  detect_free_surface(model_, surface_, P_, nl_);
   ScopedPhase s(timers_, kOutput);
   series_.write(comm_, t_, step_, P_);
   flush_series();

@@ -5,6 +5,7 @@
 
 #include "mrmps/solver.hpp"
 #include "mrmps/balance.hpp"
+#include "mrmps/geometry.hpp"
 
 namespace mrmps {
 
@@ -18,6 +19,8 @@ RunState Simulation::run_state() const {
   r.dt_start = dt_start_;
   r.ppe_iterations = ppe_iterations_;
   r.last_output_step = last_out_step_;
+  for (const BodyState& b : bodies_.state())
+    for (const Vec3* v : {&b.centre, &b.velocity, &b.force}) r.bodies.insert(r.bodies.end(), v->data(), v->data() + 3);
   return r;
 }
 
@@ -54,14 +57,29 @@ void Simulation::restore(const CellGrid& grid) {
   ppe_iterations_ = r.ppe_iterations;
   last_out_step_ = r.last_output_step;
   series_.resume(comm_, c.info.fields);  // fields.xmf from the outputs before the checkpoint
-  // series: resume(t_) after restart (rank 0: series.h5 keeps its rows with time <= t_).
-  // Bodies are refused by inspect_checkpoint: their state is not in the checkpoint yet.
-  if (rank_ == 0 && !p_.probes.empty()) {
+  // Bodies: the id -> body map from the case geometry (ids are stable), the state from the
+  // checkpoint (inspect_checkpoint checked its size).
+  if (!p_.bodies.empty()) {
+    bodies_.identify(generate_particles(p_));
+    std::vector<BodyState> s(p_.bodies.size());
+    for (std::size_t b = 0; b < s.size(); ++b)
+      for (int d = 0; d < 3; ++d) {
+        s[b].centre[d] = r.bodies[9 * b + d];
+        s[b].velocity[d] = r.bodies[9 * b + 3 + d];
+        s[b].force[d] = r.bodies[9 * b + 6 + d];
+      }
+    bodies_.set_state(s);
+  }
+  // series.h5 (rank 0) keeps its rows with time <= t_; the next samples follow the schedule.
+  if (rank_ == 0 && (!p_.probes.empty() || !p_.bodies.empty())) {
     writer_ = std::make_unique<SeriesWriter>(p_.out_dir + "/series.h5");
     writer_->resume(t_);
     const double H = p_.reference_height;
     probes_.declare(*writer_, model_.rho * model_.gravity.norm() * H, H);
+    bodies_.declare(*writer_, p_.series_interval);
   }
+  probes_.resume(t_);
+  bodies_.resume(t_);
 
   char line[512];
   std::snprintf(line, sizeof line,

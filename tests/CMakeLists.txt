@@ -221,11 +221,12 @@ foreach(np 1 2)
   mrmps_check(check_slurm_sweep_np_${np} slurm_sweep_np_${np} ${CHECK_SLURM} sweep ${RUNS}/slurm_sweep_np_${np}
               --combos ${SWEEP_SPEC} --case ${CMAKE_SOURCE_DIR}/cases/dambreak_2d.yaml --ranks ${np} --steps 5)
 endforeach()
-# Restart chain: needs checkpoint/restart (branch 'restart'); skipped (exit 77) until mrmps accepts restart=.
+# Restart chain (slurm/restart_chain.sbatch locally): the first link is stopped by SIGTERM after 2 s,
+# the next restarts from its checkpoint and finishes.
 add_test(NAME slurm_restart_chain COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/restart_chain_test.sh $<TARGET_FILE:mrmps>
-         ${CMAKE_SOURCE_DIR} ${RUNS}/slurm_restart_chain 0.05)
+         ${CMAKE_SOURCE_DIR} ${RUNS}/slurm_restart_chain 1.0)  # long enough that the SIGTERM after 2 s lands mid-run
 set_tests_properties(slurm_restart_chain PROPERTIES ENVIRONMENT "${MPI_TEST_ENV};MRMPS_BUILD=${CMAKE_BINARY_DIR}"
-                     PROCESSORS 2 SKIP_RETURN_CODE 77 LABELS needs_restart)
+                     PROCESSORS 2 SKIP_RETURN_CODE 77)
 
 # Checkpoint and restart (docs/output.md). 40 steps straight; 20 steps with a checkpoint at
 # step 20, then a restart from it to step 40 in the same directory: on the same rank count
@@ -250,6 +251,19 @@ mrmps_check(check_restart_np_1 "run_restart_straight;run_restart_np_1"
 # OUTDIR/status = finished by check_restart_dir: a pass regex replaces the exit-code test).
 set_tests_properties(run_restart_second PROPERTIES PASS_REGULAR_EXPRESSION
                      "restart: from [^\n]*000020.h5, step 20, t 0.00945[^\n]*same partition")
+# The same with a moving body and probes: the body state is in the checkpoint, series.h5 keeps
+# its rows up to the checkpoint and goes on; fields and series bitwise equal.
+set(RESTART_BODY_KEYS bodies.0.motion=vertical bodies.0.density=700 output.interval=0 output.every_steps=10
+    -pressure_ksp_rtol 1e-10)
+mrmps_run(run_restart_body_straight 2 body_fixed_2d.yaml ${RESTART_BODY_KEYS} time.max_steps=40)
+mrmps_run(run_restart_body_first 2 body_fixed_2d.yaml ${RESTART_BODY_KEYS} time.max_steps=20 checkpoint.every_steps=20)
+mrmps_run(run_restart_body_second 2 body_fixed_2d.yaml ${RESTART_BODY_KEYS} time.max_steps=40
+          restart=${RUNS}/run_restart_body_first/checkpoints/000020.h5 output.dir=${RUNS}/run_restart_body_first)
+set_tests_properties(run_restart_body_second PROPERTIES FIXTURES_REQUIRED run_restart_body_first)
+mrmps_check(check_restart_body_fields "run_restart_body_straight;run_restart_body_second"
+            ${CMAKE_CURRENT_SOURCE_DIR}/compare_fields.py ${RUNS}/run_restart_body_straight ${RUNS}/run_restart_body_first --exact)
+mrmps_check(check_restart_body_series "run_restart_body_straight;run_restart_body_second"
+            ${CMAKE_CURRENT_SOURCE_DIR}/compare_series.py ${RUNS}/run_restart_body_straight ${RUNS}/run_restart_body_first)
 # Kill: SIGTERM to mpirun leaves a valid checkpoint that restarts; SIGKILL leaves every
 # completed output valid (tests/kill_run.sh).
 add_test(NAME kill_sigterm_sigkill COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_run.sh ${MPIEXEC_EXECUTABLE}

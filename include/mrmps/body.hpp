@@ -5,6 +5,7 @@
 /// body from the pressure gradient, and the motion M z'' = -M g + F_z.
 #include <mpi.h>
 
+#include <cmath>
 #include <functional>
 #include <vector>
 
@@ -64,6 +65,8 @@ class RigidBodies {
   /// Append the rows due at time t (interval 0: every call) to w (rank 0; null elsewhere).
   void sample(double t, SeriesWriter* w);
 
+  /// After a restart at time t: the next row at the first multiple of the interval after t.
+  void resume(double t) { next_ = interval_ > 0 ? interval_ * (std::floor(t / interval_ + 1e-9) + 1) : 0; }
   const std::vector<BodyState>& state() const { return state_; }
   /// Restore the state (restart); the particles carry their own positions and velocities.
   void set_state(const std::vector<BodyState>& s) { state_ = s; }

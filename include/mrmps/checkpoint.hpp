@@ -24,6 +24,7 @@ struct RunState {
   double dt_start = 0;           ///< first step (the collapse test compares with it)
   long long ppe_iterations = 0;  ///< PPE iterations summed over all steps so far
   long last_output_step = -1;    ///< step of the last field output
+  std::vector<double> bodies;    ///< per body: centre, velocity, force (9 numbers; attribute body_state)
 };
 
 /// The header of a checkpoint: what a restart needs to check and to prepare OUTDIR.

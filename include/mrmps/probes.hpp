@@ -34,6 +34,9 @@ class ProbeSet {
   /// (w may be null on other ranks).
   void sample(MPI_Comm comm, const MpsModel& m, const Particles& P, double t, SeriesWriter* w);
   std::size_t size() const { return specs_.size(); }
+  /// After a restart at time t: the next samples at the first multiples of the intervals
+  /// after t (the rows up to t are already in series.h5).
+  void resume(double t);
 
  private:
   std::vector<ProbeSpec> specs_;
