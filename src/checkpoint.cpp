@@ -90,12 +90,7 @@ void read_dataset(hid_t file, const char* name, hid_t type, hsize_t offset, hsiz
   hsize_t start[2] = {offset, 0}, count[2] = {n, cols};
   const hid_t fspace = H5Dget_space(dset);
   const hid_t mspace = H5Screate_simple(rank, count, nullptr);
-  if (n > 0)
-    h5check(H5Sselect_hyperslab(fspace, H5S_SELECT_SET, start, nullptr, count, nullptr), "select");
-  else {
-    H5Sselect_none(fspace);
-    H5Sselect_none(mspace);
-  }
+  select_rows(fspace, mspace, start, count);
   const hid_t xfer = H5Pcreate(H5P_DATASET_XFER);
   if (parallel) H5Pset_dxpl_mpio(xfer, H5FD_MPIO_COLLECTIVE);
   const herr_t e = H5Dread(dset, type, mspace, fspace, xfer, data);

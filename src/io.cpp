@@ -19,6 +19,15 @@ void h5check(herr_t e, const char* what) {
   if (e < 0) throw RunError(std::string("HDF5 error in ") + what);
 }
 
+void select_rows(hid_t fspace, hid_t mspace, const hsize_t* start, const hsize_t* count) {
+  if (count[0] > 0)
+    h5check(H5Sselect_hyperslab(fspace, H5S_SELECT_SET, start, nullptr, count, nullptr), "select");
+  else {  // a rank with no rows still takes part in the collective call
+    H5Sselect_none(fspace);
+    H5Sselect_none(mspace);
+  }
+}
+
 void write_dataset(hid_t file, const char* name, hid_t type, hsize_t total, hsize_t offset, hsize_t n,
                    hsize_t cols, const void* data) {
   const int rank = cols > 1 ? 2 : 1;
@@ -27,12 +36,7 @@ void write_dataset(hid_t file, const char* name, hid_t type, hsize_t total, hsiz
   const hid_t dset = H5Dcreate2(file, name, type, fspace, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   if (dset < 0) throw RunError(std::string("HDF5: cannot create dataset ") + name);
   const hid_t mspace = H5Screate_simple(rank, count, nullptr);
-  if (n > 0)
-    h5check(H5Sselect_hyperslab(fspace, H5S_SELECT_SET, start, nullptr, count, nullptr), "select");
-  else {
-    H5Sselect_none(fspace);
-    H5Sselect_none(mspace);
-  }
+  select_rows(fspace, mspace, start, count);
   const hid_t xfer = H5Pcreate(H5P_DATASET_XFER);
   H5Pset_dxpl_mpio(xfer, H5FD_MPIO_COLLECTIVE);
   h5check(H5Dwrite(dset, type, mspace, fspace, xfer, data), name);

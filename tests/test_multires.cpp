@@ -144,7 +144,9 @@ TEST(MultiResolution, ZonesGenerateNonOverlappingLevels) {
     }
   EXPECT_GT(worst, 0.9);
   // Walls take the size of the zone beside them.
-  for (std::size_t i = 0; i < P.size_all(); ++i)
-    if (P.kind[i] == kWall && P.position[i][0] < 0 && P.position[i][1] > 0)
+  for (std::size_t i = 0; i < P.size_all(); ++i) {
+    if (P.kind[i] == kWall && P.position[i][0] < 0 && P.position[i][1] > 0) {
       EXPECT_EQ(P.size[i], P.position[i][1] < 0.15 ? 0.005 : 0.01);
+    }
+  }
 }

@@ -7,6 +7,9 @@ namespace mrmps {
 
 /// Throw RunError naming `what` when an HDF5 call failed (e < 0).
 void h5check(herr_t e, const char* what);
+/// Select rows [start[0], start[0] + count[0]) of the file space (the memory space is the
+/// whole of `mspace`); with no rows, select nothing in both.
+void select_rows(hid_t fspace, hid_t mspace, const hsize_t* start, const hsize_t* count);
 /// Write a dataset of `cols` columns (collective): global rows [offset, offset + n) from this
 /// rank, `total` rows in all.
 void write_dataset(hid_t file, const char* name, hid_t type, hsize_t total, hsize_t offset, hsize_t n,
