@@ -548,7 +548,7 @@ CaseParams read_case(const std::string& file, const std::vector<std::string>& ov
 
   p.balance_threshold = c.get_double("balance.threshold", 1.10);
   if (!(p.balance_threshold >= 1)) c.fail("balance.threshold", "must be at least 1 (max / mean work over ranks)");
-  p.balance_check_every = c.get_int("balance.check_every", 20);
+  p.balance_check_every = c.get_int("balance.check_every", 1);
   if (p.balance_check_every < 0) c.fail("balance.check_every", "must not be negative (0: never rebalance)");
   const std::string initial = c.get_string("balance.initial", "metis");
   if (initial != "metis" && initial != "slabs_skewed") c.fail("balance.initial", "must be 'metis' or 'slabs_skewed'");

@@ -166,7 +166,7 @@ struct CaseParams {
   long checkpoint_every_steps = 0; ///< checkpoint.every_steps (0: off)
   std::string restart;             ///< restart: checkpoint file to continue from ("" : fresh run)
   double balance_threshold = 1.10; ///< balance.threshold (repartition when max/mean work exceeds it)
-  long balance_check_every = 20;   ///< balance.check_every (steps between checks; 0: never rebalance)
+  long balance_check_every = 1;    ///< balance.check_every (steps between checks; 0: never rebalance)
   bool balance_skewed = false;     ///< balance.initial: "metis" | "slabs_skewed" (a bad start, for tests)
   std::vector<std::pair<std::string, std::string>> petsc;  ///< petsc: block
   std::string resolved_yaml;       ///< the resolved tree, for the output directory
