@@ -223,12 +223,8 @@ std::string write_checkpoint(MPI_Comm comm, const CaseParams& p, const CellGrid&
 
   // Particles: each rank's owned block, in its local order (rank order in the file).
   const std::size_t m = P.n_owned;
-  std::vector<double> buf3(3 * m);
-  auto vec3 = [&](const std::vector<Vec3>& v) {
-    for (std::size_t i = 0; i < m; ++i)
-      for (int d = 0; d < 3; ++d) buf3[3 * i + d] = v[i][d];
-    return buf3.data();
-  };
+  std::vector<double> buf3;
+  auto vec3 = [&](const std::vector<Vec3>& v) { return pack_rows(v, m, buf3); };
   const hsize_t T = total, O = offset, N = m;
   write_dataset(file, "position", H5T_NATIVE_DOUBLE, T, O, N, 3, vec3(P.position));
   write_dataset(file, "velocity", H5T_NATIVE_DOUBLE, T, O, N, 3, vec3(P.velocity));

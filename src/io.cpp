@@ -19,6 +19,13 @@ void h5check(herr_t e, const char* what) {
   if (e < 0) throw RunError(std::string("HDF5 error in ") + what);
 }
 
+const double* pack_rows(const std::vector<Vec3>& v, std::size_t m, std::vector<double>& buf) {
+  buf.resize(3 * m);
+  for (std::size_t i = 0; i < m; ++i)
+    for (int d = 0; d < 3; ++d) buf[3 * i + d] = v[i][d];
+  return buf.data();
+}
+
 void select_rows(hid_t fspace, hid_t mspace, const hsize_t* start, const hsize_t* count) {
   if (count[0] > 0)
     h5check(H5Sselect_hyperslab(fspace, H5S_SELECT_SET, start, nullptr, count, nullptr), "select");
@@ -78,12 +85,8 @@ void write_fields(MPI_Comm comm, const std::string& path, double time, long step
   write_attribute(file, "step", H5T_NATIVE_INT64, &step64);
 
   const std::size_t m = P.n_owned;
-  std::vector<double> buf3(3 * m);
-  auto vec3 = [&](const std::vector<Vec3>& v) {
-    for (std::size_t i = 0; i < m; ++i)
-      for (int d = 0; d < 3; ++d) buf3[3 * i + d] = v[i][d];
-    return buf3.data();
-  };
+  std::vector<double> buf3;
+  auto vec3 = [&](const std::vector<Vec3>& v) { return pack_rows(v, m, buf3); };
   const hsize_t T = total, O = offset, N = m;
   // Pressure first: it is what users look at.
   write_dataset(file, "pressure", H5T_NATIVE_DOUBLE, T, O, N, 1, P.pressure.data());
