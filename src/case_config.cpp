@@ -492,6 +492,11 @@ CaseParams read_case(const std::string& file, const std::vector<std::string>& ov
   p.divergence_relaxation = c.get_double("ppe.divergence_relaxation", 0.5);
   if (!(p.divergence_relaxation > 0 && p.divergence_relaxation <= 1))
     c.fail("ppe.divergence_relaxation", "must lie in (0, 1]");
+  // Default: the PND / gradient radius (docs/numerics.md, "Preconditioner on a sparser matrix").
+  p.preconditioner_radius =
+      c.get_double("ppe.preconditioner_radius", p.re_factor < p.re_lap_factor ? p.re_factor : 0.0);
+  if (p.preconditioner_radius != 0 && !(p.preconditioner_radius > 1 && p.preconditioner_radius <= p.re_lap_factor))
+    c.fail("ppe.preconditioner_radius", "must be 0 (off) or lie in (1, kernel.re_lap]");
   p.collision = c.get_bool("collision.enabled", true);
   p.collision_distance = c.get_double("collision.distance", 0.85);
   p.collision_restitution = c.get_double("collision.restitution", 0.2);

@@ -57,11 +57,22 @@ static KSP create_pressure_ksp(MPI_Comm comm) {
   return ksp;
 }
 
+/// True when the KSP's preconditioner is hypre (BoomerAMG by default).
+static bool pc_is_hypre(KSP ksp) {
+  PC pc;
+  check(KSPGetPC(ksp, &pc), "KSPGetPC");
+  PetscBool hypre = PETSC_FALSE;
+  check(PetscObjectTypeCompare(reinterpret_cast<PetscObject>(pc), PCHYPRE, &hypre), "PetscObjectTypeCompare");
+  return hypre;
+}
+
 PressureSolver::PressureSolver(MPI_Comm comm)
-    : comm_(comm), hypre_defaults_(insert_hypre_defaults()), ksp_(create_pressure_ksp(comm)) {}
+    : comm_(comm), hypre_defaults_(insert_hypre_defaults()), ksp_(create_pressure_ksp(comm)),
+      hypre_(pc_is_hypre(ksp_)) {}
 
 PressureSolver::~PressureSolver() {
   if (A_) MatDestroy(&A_);
+  if (Ap_) MatDestroy(&Ap_);
   if (x_) VecDestroy(&x_);
   if (b_) VecDestroy(&b_);
   if (ksp_) KSPDestroy(&ksp_);
@@ -129,31 +140,84 @@ PetscInt PressureSolver::number_unknowns(Particles& P, const Domain& dom, bool w
   return n_global_;
 }
 
-void PressureSolver::assemble(const MpsModel& m, const PpeSettings& s, const Particles& P,
-                              const NeighborList& nl, const std::vector<double>& div_v, double dt) {
-  if (A_) MatDestroy(&A_);
-  if (x_) VecDestroy(&x_);
-  if (b_) VecDestroy(&b_);
-  // Preallocation from the neighbour lists.
-  std::vector<PetscInt> d_nnz(n_local_, 1), o_nnz(n_local_, 0);
-  for (PetscInt k = 0; k < n_local_; ++k) {
-    const std::size_t i = row_particle_[k];
-    for_each_neighbor(m, P, nl, i, m.re_lap_factor, [&](int32_t j, const Pair&, double, double) {
-      if (P.ppe_row[j] < 0) return;
-      if (static_cast<std::size_t>(j) < P.n_owned) ++d_nnz[k];
-      else ++o_nnz[k];
-    });
-  }
-  check(MatCreate(comm_, &A_), "MatCreate");
-  check(MatSetSizes(A_, n_local_, n_local_, n_global_, n_global_), "MatSetSizes");
-  check(MatSetType(A_, MATMPIAIJ), "MatSetType");
-  check(MatMPIAIJSetPreallocation(A_, 0, d_nnz.data(), 0, o_nnz.data()), "MatMPIAIJSetPreallocation");
-  check(MatSetOption(A_, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_TRUE), "MatSetOption");
-  check(MatCreateVecs(A_, &x_, &b_), "MatCreateVecs");
+namespace {
 
-  const double n0 = m.at_re.n0;
+/// An MPIAIJ matrix of n_local rows (of n_global), preallocated with the diagonal-block and
+/// off-diagonal-block counts of every local row.
+Mat create_preallocated(MPI_Comm comm, PetscInt n_local, PetscInt n_global, const std::vector<PetscInt>& d_nnz,
+                        const std::vector<PetscInt>& o_nnz) {
+  Mat A;
+  check(MatCreate(comm, &A), "MatCreate");
+  check(MatSetSizes(A, n_local, n_local, n_global, n_global), "MatSetSizes");
+  check(MatSetType(A, MATMPIAIJ), "MatSetType");
+  check(MatMPIAIJSetPreallocation(A, 0, d_nnz.data(), 0, o_nnz.data()), "MatMPIAIJSetPreallocation");
+  check(MatSetOption(A, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_TRUE), "MatSetOption");
+  return A;
+}
+
+void assemble_matrix(Mat A) {
+  check(MatAssemblyBegin(A, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
+  check(MatAssemblyEnd(A, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
+}
+
+/// One row of A (or Ap), diagonal first, inserted with a single MatSetValues.
+struct Row {
   std::vector<PetscInt> cols;
   std::vector<PetscScalar> vals;
+  void start(PetscInt diag) {
+    cols.assign(1, diag);
+    vals.assign(1, 0.0);
+  }
+  void add(PetscInt col, double a) {
+    cols.push_back(col);
+    vals.push_back(-a);
+  }
+  void insert(Mat A, PetscInt row, bool only_diagonal) const {
+    const PetscInt n = only_diagonal ? 1 : static_cast<PetscInt>(cols.size());
+    check(MatSetValues(A, 1, &row, n, cols.data(), vals.data(), INSERT_VALUES), "MatSetValues");
+  }
+};
+
+}  // namespace
+
+void PressureSolver::assemble(const MpsModel& m, const PpeSettings& s, const Particles& P,
+                              const NeighborList& nl, const std::vector<double>& div_v, double dt) {
+  // The last step's hierarchy and matrices go first, so they never coexist with the new ones.
+  if (hypre_) check(KSPReset(ksp_), "KSPReset");
+  if (A_) MatDestroy(&A_);
+  if (Ap_) MatDestroy(&Ap_);
+  if (x_) VecDestroy(&x_);
+  if (b_) VecDestroy(&b_);
+  // With ppe.preconditioner_radius (k_p < re_lap), a second, sparser matrix Ap keeps only the
+  // pairs closer than the pair radius at k_p: the same Laplacian weights, its diagonal their
+  // sum (Dirichlet neighbours included), so Ap is symmetric and diagonally dominant like A.
+  // BoomerAMG is built on Ap, CG iterates on A (docs/numerics.md, departure 9). Only for hypre:
+  // GAMG's smoothers on A with eigenvalue bounds from Ap report an indefinite preconditioner
+  // (measured: DIVERGED_INDEFINITE_PC at step 0).
+  const bool sparse_pc = hypre_ && s.preconditioner_radius > 0 && s.preconditioner_radius < m.re_lap_factor;
+  auto near = [&](std::size_t i, int32_t j, const Pair& pr) {
+    return sparse_pc &&
+           pr.dist < pair_radius(s.preconditioner_radius * P.size[i], s.preconditioner_radius * P.size[j]);
+  };
+  // Pass 1: preallocation from the neighbour lists.
+  std::vector<PetscInt> d_nnz(n_local_, 1), o_nnz(n_local_, 0), pd_nnz, po_nnz;
+  if (sparse_pc) pd_nnz.assign(n_local_, 1), po_nnz.assign(n_local_, 0);
+  for (PetscInt k = 0; k < n_local_; ++k) {
+    const std::size_t i = row_particle_[k];
+    for_each_neighbor(m, P, nl, i, m.re_lap_factor, [&](int32_t j, const Pair& pr, double, double) {
+      if (P.ppe_row[j] < 0) return;
+      const bool owned = static_cast<std::size_t>(j) < P.n_owned;
+      ++(owned ? d_nnz[k] : o_nnz[k]);
+      if (near(i, j, pr)) ++(owned ? pd_nnz[k] : po_nnz[k]);
+    });
+  }
+  A_ = create_preallocated(comm_, n_local_, n_global_, d_nnz, o_nnz);
+  if (sparse_pc) Ap_ = create_preallocated(comm_, n_local_, n_global_, pd_nnz, po_nnz);
+  check(MatCreateVecs(A_, &x_, &b_), "MatCreateVecs");
+
+  // Pass 2: the rows and the right-hand side.
+  const double n0 = m.at_re.n0;
+  Row row, prow;
   PetscScalar* b;
   PetscScalar* x;
   check(VecGetArray(b_, &b), "VecGetArray");
@@ -161,39 +225,43 @@ void PressureSolver::assemble(const MpsModel& m, const PpeSettings& s, const Par
   for (PetscInt k = 0; k < n_local_; ++k) {
     const std::size_t i = row_particle_[k];
     const double Li = P.size[i], scale = row_scale(m, Li);
-    cols.assign(1, row_begin_ + k);
-    vals.assign(1, 0.0);
-    double diag = 0, dirichlet = 0;
+    row.start(row_begin_ + k);
+    if (sparse_pc) prow.start(row_begin_ + k);
+    double diag = 0, pdiag = 0, dirichlet = 0;
     bool interface = false;  // a neighbour of another size: gamma_interface (section 2.2)
-    for_each_neighbor(m, P, nl, i, m.re_lap_factor, [&](int32_t j, const Pair&, double W, double) {
+    for_each_neighbor(m, P, nl, i, m.re_lap_factor, [&](int32_t j, const Pair& pr, double W, double) {
       interface = interface || P.size[j] != Li;
       if (s.walls_unknown && is_dummy(P.kind[j])) return;  // dummies are not in the PPE
       const double a = scale * laplacian_coefficient(m, Li, P.size[j], W);
+      const bool pj = near(i, j, pr);
       diag += a;
+      if (pj) pdiag += a;
       if (P.ppe_row[j] >= 0) {
-        cols.push_back(P.ppe_row[j]);
-        vals.push_back(-a);
+        row.add(P.ppe_row[j], a);
+        if (pj) prow.add(P.ppe_row[j], a);
       } else if (is_solid(P.kind[j]) && !s.walls_unknown) {
         dirichlet += a * P.pressure[j];  // known solid pressure; free surface adds 0
       }
     });
     // An isolated unknown with no PPE neighbour: P = 0.
     const bool isolated = !(diag > 0);
-    vals[0] = isolated ? 1.0 : diag;
+    row.vals[0] = isolated ? 1.0 : diag;
+    row.insert(A_, row_begin_ + k, isolated);
+    if (sparse_pc) {
+      prow.vals[0] = pdiag > 0 ? pdiag : row.vals[0];  // no near neighbour: A's diagonal
+      prow.insert(Ap_, row_begin_ + k, isolated);
+    }
     // Eq 9 source: velocity divergence and PND deviation, times -m_i.
     const double gamma = interface ? s.gamma_interface : s.gamma;
     const double src = s.divergence_relaxation * (1.0 - gamma) * m.rho / dt * div_v[i] -
                        gamma * m.rho / (dt * dt) * (P.number_density[i] - n0) / n0;
     b[k] = isolated ? 0.0 : -scale * src + dirichlet;
     x[k] = P.pressure[i];
-    const PetscInt row = row_begin_ + k;
-    const PetscInt ncols = isolated ? 1 : static_cast<PetscInt>(cols.size());
-    check(MatSetValues(A_, 1, &row, ncols, cols.data(), vals.data(), INSERT_VALUES), "MatSetValues");
   }
   check(VecRestoreArray(b_, &b), "VecRestoreArray");
   check(VecRestoreArray(x_, &x), "VecRestoreArray");
-  check(MatAssemblyBegin(A_, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
-  check(MatAssemblyEnd(A_, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
+  assemble_matrix(A_);
+  if (Ap_) assemble_matrix(Ap_);
 }
 
 PpeStats PressureSolver::solve(const PpeSettings& s, Particles& P, long step) {
@@ -205,12 +273,19 @@ PpeStats PressureSolver::solve(const PpeSettings& s, Particles& P, long step) {
     st.reason = KSP_CONVERGED_RTOL;
     return st;
   }
-  // The number of unknowns changes from step to step, and KSPReset does not clear every
-  // preconditioner's inner solvers (GAMG keeps its old sizes): take a fresh KSP, configured
-  // from the same defaults and options (cheap next to the AMG setup).
-  check(KSPDestroy(&ksp_), "KSPDestroy");
-  ksp_ = create_pressure_ksp(comm_);
-  check(KSPSetOperators(ksp_, A_, A_), "KSPSetOperators");
+  // One KSP for the run (method notes 3: reused across steps, previous pressure as the
+  // initial guess). The preconditioner is rebuilt every step, since the particles and so the
+  // matrix change; for BoomerAMG assemble() has reset the KSP (KSPReset keeps its type and
+  // options, frees the old hierarchy and the sized work vectors). Other preconditioners
+  // (GAMG keeps the sizes of its inner solvers through KSPReset) get a fresh KSP, configured
+  // from the same defaults and options, when the number of unknowns changes.
+  if (!hypre_ && (n_local_ != solved_local_ || n_global_ != solved_global_)) {
+    check(KSPDestroy(&ksp_), "KSPDestroy");
+    ksp_ = create_pressure_ksp(comm_);
+  }
+  solved_local_ = n_local_;
+  solved_global_ = n_global_;
+  check(KSPSetOperators(ksp_, A_, Ap_ ? Ap_ : A_), "KSPSetOperators");
   check(KSPSolve(ksp_, b_, x_), "KSPSolve");
   check(KSPGetConvergedReason(ksp_, &st.reason), "KSPGetConvergedReason");
   check(KSPGetIterationNumber(ksp_, &st.iterations), "KSPGetIterationNumber");

@@ -1,6 +1,8 @@
 /// PPE at 1, 2 and 4 ranks: the assembled MATMPIAIJ is symmetric and the solve converges.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <map>
 #include <sstream>
 
 #include "mrmps/solver.hpp"
@@ -31,6 +33,27 @@ void check_step(const CaseParams& p) {
   MatType type;
   MatGetType(A, &type);
   EXPECT_STREQ(type, MATMPIAIJ);
+  // The sparser matrix BoomerAMG is built on (ppe.preconditioner_radius, default kernel.re):
+  // symmetric too, and with fewer entries than A.
+  Mat Ap = sim.pressure_solver().preconditioner_matrix();
+  ASSERT_NE(Ap, A) << "default ppe.preconditioner_radius should give a separate matrix";
+  ASSERT_EQ(MatIsSymmetric(Ap, 1e-12, &symmetric), 0);
+  EXPECT_TRUE(symmetric) << "preconditioner matrix not symmetric";
+  MatInfo ia, ip;
+  MatGetInfo(A, MAT_GLOBAL_SUM, &ia);
+  MatGetInfo(Ap, MAT_GLOBAL_SUM, &ip);
+  EXPECT_LT(ip.nz_used, 0.7 * ia.nz_used);
+}
+
+/// Owned pressures by particle id after `steps` steps.
+std::map<int64_t, double> pressures_after(const CaseParams& p, int steps) {
+  std::ostringstream log;
+  Simulation sim(PETSC_COMM_WORLD, p, log);
+  for (int k = 0; k < steps; ++k) sim.advance();
+  const Particles& P = sim.particles();
+  std::map<int64_t, double> out;
+  for (std::size_t i = 0; i < P.n_owned; ++i) out[P.id[i]] = P.pressure[i];
+  return out;
 }
 
 }  // namespace
@@ -63,4 +86,36 @@ TEST(Ppe, GamgAlsoConverges) {
   PCGetType(pc, &type);
   EXPECT_STREQ(type, PCGAMG);
   PetscOptionsClearValue(nullptr, "-pressure_pc_type");
+}
+
+TEST(Ppe, SparsePreconditionerSolvesTheSameSystem) {
+  // The preconditioner only steers the Krylov iteration on A: at rtol 1e-12 the pressures of
+  // the first step agree with those of a preconditioner built on A itself to kappa * rtol
+  // (kappa of this 2,000-row PPE is below 1e4: 1e-8; checked at 1e-7).
+  PetscOptionsSetValue(nullptr, "-pressure_ksp_rtol", "1e-12");
+  const auto full = pressures_after(small_case("dambreak_2d.yaml", {"particles.spacing=0.008",
+                                                                    "ppe.preconditioner_radius=0"}), 1);
+  const auto sparse = pressures_after(small_case("dambreak_2d.yaml", {"particles.spacing=0.008"}), 1);
+  PetscOptionsClearValue(nullptr, "-pressure_ksp_rtol");
+  ASSERT_EQ(full.size(), sparse.size());
+  double diff2 = 0, norm2 = 0;
+  for (const auto& [id, p] : full) {
+    diff2 += (p - sparse.at(id)) * (p - sparse.at(id));
+    norm2 += p * p;
+  }
+  double sums[2] = {diff2, norm2};
+  MPI_Allreduce(MPI_IN_PLACE, sums, 2, MPI_DOUBLE, MPI_SUM, PETSC_COMM_WORLD);
+  ASSERT_GT(sums[1], 0);
+  EXPECT_LT(std::sqrt(sums[0] / sums[1]), 1e-7);
+}
+
+TEST(Ppe, KspReusedAcrossSteps) {
+  const CaseParams p = small_case("dambreak_2d.yaml", {"particles.spacing=0.008"});
+  std::ostringstream log;
+  Simulation sim(PETSC_COMM_WORLD, p, log);
+  sim.advance();
+  const KSP first = sim.pressure_solver().ksp();
+  for (int k = 0; k < 3; ++k) sim.advance();
+  EXPECT_EQ(sim.pressure_solver().ksp(), first);
+  EXPECT_GT(sim.last_ppe().reason, 0);
 }

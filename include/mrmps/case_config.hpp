@@ -137,6 +137,7 @@ struct CaseParams {
   bool wall_guard = true;          ///< collision.wall_guard: fluid that crossed a solid face is put back
   bool clamp_negative = true;      ///< ppe.clamp_negative
   double divergence_relaxation = 0.5; ///< ppe.divergence_relaxation (beta on the div V* term)
+  double preconditioner_radius = 0;   ///< ppe.preconditioner_radius: pairs the preconditioner sees (factor of l0; 0: all)
   bool walls_unknown = true;       ///< ppe.walls: "unknowns" (first layer in the PPE) or "extrapolated"
   GradientForm gradient_form = GradientForm::kMin;  ///< ppe.gradient: symmetric | min | difference
   bool gradient_correction = false;///< ppe.gradient_correction: corrective matrix on the gradient

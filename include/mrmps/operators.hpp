@@ -62,6 +62,7 @@ void number_density(const MpsModel& m, const Particles& P, const NeighborList& n
 /// Laplacian coefficient of the pair (i, j), Eq 7 / Eq 20 with lambda0 of each level:
 /// <lap phi>_i = sum_j c_ij (phi_j - phi_i).
 inline double laplacian_coefficient(const MpsModel& m, double Li, double Lj, double W) {
+  if (Li == Lj) return 2.0 * m.dim / m.at_lap.n0 * W / m.lambda0(Li);  // Eq 7 (Eq 20, equal sizes)
   return 2.0 * m.dim / m.at_lap.n0 * W *
          laplacian_pair_factor(m.mass(Li), Li, m.lambda0(Li), m.mass(Lj), Lj, m.lambda0(Lj));
 }

@@ -19,6 +19,7 @@ struct PpeSettings {
   bool walls_unknown = true;    ///< first wall layer in the PPE (dummies outside it)
   double divergence_relaxation = 0.5;  ///< factor on the velocity-divergence term of Eq 9
   double gamma_interface = 0.001;  ///< gamma of particles with a neighbour of another size
+  double preconditioner_radius = 0;  ///< build the preconditioner on pairs within this factor of l0 (0: all)
 };
 
 /// Result of one pressure solve.
@@ -59,6 +60,8 @@ class PressureSolver {
   PpeStats solve(const PpeSettings& s, Particles& P, long step);
 
   Mat matrix() const { return A_; }
+  /// The matrix the preconditioner is built on: the sparser one of ppe.preconditioner_radius, or A.
+  Mat preconditioner_matrix() const { return Ap_ ? Ap_ : A_; }
   KSP ksp() const { return ksp_; }
   /// Set up KSP on a trivial system so that every option is read, then report options
   /// nobody used (misspelt or non-existent). Returns the unused option names.
@@ -68,9 +71,12 @@ class PressureSolver {
   MPI_Comm comm_;
   std::vector<std::string> hypre_defaults_;  ///< BoomerAMG options mrmps inserted as defaults
   KSP ksp_ = nullptr;
+  bool hypre_ = true;  ///< the preconditioner is hypre (options decide it once)
   Mat A_ = nullptr;
+  Mat Ap_ = nullptr;  ///< sparser matrix the preconditioner is built on (null: A_)
   Vec x_ = nullptr, b_ = nullptr;
   PetscInt row_begin_ = 0, n_local_ = 0, n_global_ = 0;
+  PetscInt solved_local_ = -1, solved_global_ = -1;  ///< sizes of the last solve (KSP reuse)
   std::vector<int32_t> row_particle_;  ///< local row -> owned particle index
 };
 
