@@ -1,6 +1,7 @@
 /// @file domain.cpp
 /// METIS partition of background cells, migration, halo (ghost) construction and exchange.
 #include "mrmps/domain.hpp"
+#include "mrmps/kernel.hpp"
 
 #include <metis.h>
 
@@ -314,14 +315,58 @@ void Domain::sort_by_cell(Particles& P) const {
   permute(P.id);
 }
 
+void Domain::exchange_cell_sizes(const Particles& P) {
+  for (long c : foreign_cells_) foreign_lmax_[c] = 0;
+  foreign_cells_.clear();
+  foreign_lmax_.resize(grid_.count(), 0.0);
+  std::vector<double> lmax(grid_.count(), 0.0);  // owned cells
+  for (std::size_t i = 0; i < P.n_owned; ++i) {
+    const long c = grid_.cell_of(P.position[i]);
+    lmax[c] = std::max(lmax[c], P.size[i]);
+  }
+  struct CellSize {
+    long cell;
+    double lmax;
+  };
+  std::vector<std::vector<CellSize>> send(neighbor_ranks_.size());
+  for (long c = 0; c < grid_.count(); ++c)
+    if (cell_owner_[c] == rank_ && lmax[c] > 0)
+      for (int slot : cell_send_slots_[c]) send[slot].push_back({c, lmax[c]});
+  for (const CellSize& r : neighbor_exchange(comm_, neighbor_ranks_, send, nullptr)) {
+    foreign_lmax_[r.cell] = r.lmax;
+    foreign_cells_.push_back(r.cell);
+  }
+}
+
+bool Domain::needed_by(const Particles& P, std::size_t i, long c, int slot, std::vector<long>& stencil) const {
+  const Vec3& x = P.position[i];
+  grid_.stencil(c, stencil);
+  for (long s : stencil) {
+    if (cell_owner_[s] != neighbor_ranks_[slot] || !(foreign_lmax_[s] > 0)) continue;
+    const auto a = grid_.coords(s);
+    double d2 = 0;  // squared distance from x to the box of cell s
+    for (int d = 0; d < grid_.dim; ++d) {
+      const double lo = grid_.origin[d] + a[d] * grid_.h, hi = lo + grid_.h;
+      const double e = std::max({0.0, lo - x[d], x[d] - hi});
+      d2 += e * e;
+    }
+    const double re = pair_radius(halo_k_ * P.size[i], halo_k_ * foreign_lmax_[s]);  // Eqs 16-17
+    if (d2 < re * re * (1 + 1e-9)) return true;
+  }
+  return false;
+}
+
 void Domain::build_halo(Particles& P) {
   P.drop_ghosts();
   const std::size_t nn = neighbor_ranks_.size();
   send_index_.assign(nn, {});
   std::vector<std::vector<ParticleRecord>> send(nn);
+  if (halo_k_ > 0 && nn > 0) exchange_cell_sizes(P);
+  std::vector<long> stencil;
   for (std::size_t i = 0; i < P.n_owned; ++i) {
     const long c = grid_.cell_of(P.position[i]);
     for (int slot : cell_send_slots_[c]) {
+      if (halo_k_ > 0 && !needed_by(P, i, c, slot, stencil)) continue;
       send_index_[slot].push_back(static_cast<int32_t>(i));
       send[slot].push_back(pack_record(P, i));
     }

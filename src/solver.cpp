@@ -57,7 +57,7 @@ Simulation::Simulation(MPI_Comm comm, const CaseParams& p, std::ostream& log)
   baseline_rss_kb_ = peak_rss_kb();
   surface_ = SurfaceRule{p.surface_pnd_low, p.surface_pnd_high, p.surface_alpha, p.surface_wall_pnd};
   ppe_settings_ = PpeSettings{p.gamma, p.clamp_negative, p.walls_unknown, p.divergence_relaxation,
-                              p.gamma_interface};
+                              p.gamma_interface, p.preconditioner_radius};
   collision_ = CollisionSettings{p.collision, p.collision_distance, p.collision_restitution};
   wall_guard_ = WallGuard{p.wall_guard, p.dim, p.tank, p.obstacles, p.collision_restitution};
   l_min_ = p.finest();
@@ -79,6 +79,7 @@ void Simulation::initial_state(const CellGrid& grid) {
   Particles all = generate_particles(p);
   const std::vector<long> work = cell_work(grid, all, all.size_all());  // all ranks hold `all`
   dom_ = std::make_unique<Domain>(comm_, grid);
+  dom_->set_halo_radius_factor(model_.re_lap_factor);  // ghosts within a pair radius only
   if (p.balance_skewed) dom_->set_cell_owners(skewed_slab_owners(grid, work, nranks_));
   else dom_->partition(work);
   bodies_.identify(all);

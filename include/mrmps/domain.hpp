@@ -84,10 +84,21 @@ class Domain {
   const std::vector<int>& neighbor_ranks() const { return neighbor_ranks_; }
   /// Ghost particles sent in the last halo (summed over neighbours).
   std::size_t halo_sent() const;
+  /// Halo by pair radius (issue 3): with k > 0 (the Laplacian radius factor, the largest
+  /// radius of any operator), particle i goes to rank r only when it lies closer than
+  /// k (L_i + L_max(c))/2 to a cell c of r, L_max(c) the largest particle in c (Eqs 16-17).
+  /// With k = 0 every particle of a cell next to r goes (one whole cell of ghosts).
+  void set_halo_radius_factor(double k) { halo_k_ = k; }
 
  private:
   void build_neighbor_sets();
   void exchange_bytes(char* data, std::size_t elem) const;
+  /// Largest particle size of every owned cell next to another rank, sent to that rank;
+  /// fills foreign_lmax_ for the cells of other ranks next to this one.
+  void exchange_cell_sizes(const Particles& P);
+  /// True when owned particle i (in cell c) is within a pair radius of a cell of the rank
+  /// of `slot` (see set_halo_radius_factor).
+  bool needed_by(const Particles& P, std::size_t i, long c, int slot, std::vector<long>& stencil) const;
 
   MPI_Comm comm_;
   int rank_ = 0, size_ = 1;
@@ -99,6 +110,9 @@ class Domain {
   std::vector<std::vector<int32_t>> send_index_;
   std::vector<int> recv_count_;
   std::size_t ghost_begin_ = 0;
+  double halo_k_ = 0;                ///< set_halo_radius_factor
+  std::vector<double> foreign_lmax_;  ///< per cell: largest size in a neighbour rank's cell (0: none)
+  std::vector<long> foreign_cells_;   ///< cells set in foreign_lmax_ (to reset them)
 };
 
 }  // namespace mrmps
