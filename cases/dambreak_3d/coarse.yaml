@@ -9,6 +9,9 @@
 # Zones (first match wins; faces on the 0.08 lattice):
 #   fine 0.02: the lower front of the column (x 0.64-1.2, z < 0.16), where the surge front
 #              comes from, and the far-wall region the front runs up (x > 2.88, z < 0.72);
+#   fine 0.02: the floor layer z < 0.08 from x = 0.64 to the far wall, so that the floor and
+#              the lowest side walls under the front's path are fine too (fine fluid over
+#              coarser walls leaked through them: docs/validation.md, 3D dam break);
 #   medium 0.04: the floor strip z < 0.24 over the whole length;
 #   coarse 0.08: the rest.
 #   scripts/validate_dambreak_3d cases/dambreak_3d/coarse.yaml
@@ -23,6 +26,7 @@ resolution:
   zones:
     - {min: [0.64, 0.0, 0.0], max: [1.2, 0.16, 0.16], spacing: 0.02}
     - {min: [2.88, 0.0, 0.0], max: [3.2, 0.16, 0.72], spacing: 0.02}
+    - {min: [0.64, 0.0, 0.0], max: [3.2, 0.16, 0.08], spacing: 0.02}
     - {min: [0.0, 0.0, 0.0], max: [3.2, 0.16, 0.24], spacing: 0.04}
 geometry:
   tank: {min: [0.0, 0.0, 0.0], max: [3.2, 0.16, 0.96]}
