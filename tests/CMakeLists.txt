@@ -9,7 +9,9 @@ set(MRMPS_VALIDATION_DIR "${CMAKE_SOURCE_DIR}/../shared/validation" CACHE PATH
     "Experimental data (read only; not copied into the project)")
 
 # mpirun as root and with more ranks than cores (CI and sessions run as root on 2 cores).
-set(MPI_TEST_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_btl_vader_single_copy_mechanism=none")
+# mpi_yield_when_idle: ranks waiting in MPI yield the core (correctness tests, not timings:
+# busy-polling ranks on a loaded machine made run_dambreak_2d take over 20 min, 1.5 min quiet).
+set(MPI_TEST_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_btl_vader_single_copy_mechanism=none;OMPI_MCA_mpi_yield_when_idle=1")
 set(MPIRUN ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG})
 set(MPIRUN_PRE ${MPIEXEC_PREFLAGS} --oversubscribe --bind-to none)
 
