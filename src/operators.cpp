@@ -118,6 +118,19 @@ void pressure_gradient(const MpsModel& m, const Particles& P, const NeighborList
   }
 }
 
+void viscous_reaction(const MpsModel& m, const Particles& P, const NeighborList& nl, const std::vector<Vec3>& v,
+                      BodyReaction& groups) {
+  const std::vector<int32_t>& group_of = *groups.body_of;
+  for (std::size_t i = 0; i < P.n_owned; ++i) {
+    if (P.kind[i] != kFluid) continue;
+    const double Li = P.size[i], mi_nu = m.mass(Li) * m.nu;
+    for_each_neighbor(m, P, nl, i, m.re_lap_factor, [&](int32_t j, const Pair&, double W, double) {
+      if (group_of[j] < 0) return;
+      (*groups.reaction)[group_of[j]] -= mi_nu * laplacian_coefficient(m, Li, P.size[j], W) * (v[j] - v[i]);
+    });
+  }
+}
+
 void difference_gradient(const MpsModel& m, const Particles& P, const NeighborList& nl,
                          const std::vector<double>& phi, std::vector<Vec3>& out) {
   out.resize(P.size_all());

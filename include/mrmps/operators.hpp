@@ -96,6 +96,14 @@ struct BodyReaction {
 void pressure_gradient(const MpsModel& m, const Particles& P, const NeighborList& nl,
                        const std::vector<double>& p, std::vector<Vec3>& out, BodyReaction* bodies = nullptr);
 
+/// Viscous reactions on solids (Eqs 7, 20 pair form), for momentum accounting: for every owned
+/// fluid particle i, the terms of its neighbours j with groups.body_of[j] = b >= 0 in
+/// m_i nu <lap V>_i add groups.reaction[b] -= m_i nu c_ij (V_j - V_i): the viscous force the
+/// fluid exerts on the solids of group b. The solver gives these terms to the fluid only (the
+/// prediction of Eq 10); the body force of Eq 22 does not include them (docs/numerics.md).
+void viscous_reaction(const MpsModel& m, const Particles& P, const NeighborList& nl, const std::vector<Vec3>& v,
+                      BodyReaction& groups);
+
 /// Plain gradient D/n0 sum (phi_j - phi_i) r_ij W / r^2 (Eq 5 with phi_j - phi_i): a test
 /// operator for consistency on lattices; the solver uses pressure_gradient.
 void difference_gradient(const MpsModel& m, const Particles& P, const NeighborList& nl,
