@@ -108,6 +108,17 @@ mrmps_check(check_body_neutral_2d run_body_neutral_2d ${CMAKE_CURRENT_SOURCE_DIR
             ${RUNS}/run_body_neutral_2d --body box --max 0.0025)
 mrmps_label_validation(run_body_neutral_2d check_body_neutral_2d)
 
+# Momentum (docs/numerics.md "Rigid bodies"): water in a cup of three fixed boxes with a free
+# box in it, Eq 5 (ppe.gradient: symmetric) with body_force.method: reaction, no collisions or
+# viscosity, 20 steps: fluid + body momentum changes by gravity minus the cup's reported forces
+# (and the free body's guide) to 1e-12 M g (measured 6.7e-15 at np 1, 5.0e-15 at np 2; with
+# the default `min` gradient 0.92 M g, with nu = 1e-6 2.9e-6 M g: the viscous share of solids).
+foreach(np 1 2)
+  mrmps_run(run_momentum_cup_np_${np} ${np} ../tests/data/momentum_cup_2d.yaml)
+  mrmps_check(check_momentum_cup_np_${np} run_momentum_cup_np_${np} ${CMAKE_CURRENT_SOURCE_DIR}/check_momentum.py
+              ${RUNS}/run_momentum_cup_np_${np} --free B --fixed floor left right)
+endforeach()
+
 # Rank invariance: 30 steps at KSP rtol 1e-10, np 1, 2, 4; fields by particle id, and the
 # series of two probes and of a fixed body in the water column. (A moving body agrees to
 # 1e-5 only: a body surface particle's PND crosses the free-surface threshold in one run and
