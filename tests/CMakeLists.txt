@@ -16,7 +16,7 @@ set(MPIRUN ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG})
 set(MPIRUN_PRE ${MPIEXEC_PREFLAGS} --oversubscribe --bind-to none)
 
 add_executable(unit_tests test_main.cpp test_operators.cpp test_free_surface.cpp test_case_config.cpp
-               test_collision.cpp test_multires.cpp
+               test_collision.cpp test_multires.cpp test_momentum.cpp
                test_series.cpp test_run_control.cpp test_balance.cpp)
 target_link_libraries(unit_tests PRIVATE mrmps_core GTest::gtest)
 target_compile_definitions(unit_tests PRIVATE MRMPS_CASES="${CMAKE_SOURCE_DIR}/cases")
@@ -109,6 +109,17 @@ mrmps_run(run_body_neutral_2d 1 body_fixed_2d.yaml time.end=0.5 output.interval=
 mrmps_check(check_body_neutral_2d run_body_neutral_2d ${CMAKE_CURRENT_SOURCE_DIR}/check_series.py drift
             ${RUNS}/run_body_neutral_2d --body box --max 0.0025)
 mrmps_label_validation(run_body_neutral_2d check_body_neutral_2d)
+
+# Momentum (docs/numerics.md "Rigid bodies"): water in a cup of three fixed boxes with a free
+# box in it, Eq 5 (ppe.gradient: symmetric) with body_force.method: reaction, no collisions or
+# viscosity, 20 steps: fluid + body momentum changes by gravity minus the cup's reported forces
+# (and the free body's guide) to 1e-12 M g (measured 6.7e-15 at np 1, 5.0e-15 at np 2; with
+# the default `min` gradient 0.92 M g, with nu = 1e-6 2.9e-6 M g: the viscous share of solids).
+foreach(np 1 2)
+  mrmps_run(run_momentum_cup_np_${np} ${np} ../tests/data/momentum_cup_2d.yaml)
+  mrmps_check(check_momentum_cup_np_${np} run_momentum_cup_np_${np} ${CMAKE_CURRENT_SOURCE_DIR}/check_momentum.py
+              ${RUNS}/run_momentum_cup_np_${np} --free B --fixed floor left right)
+endforeach()
 
 # Rank invariance: 30 steps at KSP rtol 1e-10, np 1, 2, 4; fields by particle id, and the
 # series of two probes and of a fixed body in the water column. (A moving body agrees to
