@@ -144,6 +144,14 @@ PressureForces pressure_forces(const MpsModel& m, const Particles& P, const Neig
   return f;
 }
 
+/// The pressure forces on the closed box (seed 17) with the gradient `form`.
+PressureForces box_forces(int dim, bool multires, GradientForm form) {
+  MpsModel m = test::model(dim, 2.1, dim == 2 ? 4.0 : 3.1);
+  m.gradient_form = form;
+  const ClosedBox c = closed_box(dim, multires, 17);
+  return pressure_forces(m, c.P, neighbours(m, c, dim));
+}
+
 }  // namespace
 
 TEST(Momentum, SymmetricGradientBalancesFluidBodyAndWalls) {
@@ -152,11 +160,7 @@ TEST(Momentum, SymmetricGradientBalancesFluidBodyAndWalls) {
   // (some 1e3-1e5 terms of relative error 1.1e-16 each: 1e-12 of the sum of |pair forces|).
   for (int dim : {2, 3})
     for (bool multires : {false, true}) {
-      MpsModel m = test::model(dim, 2.1, dim == 2 ? 4.0 : 3.1);
-      m.gradient_form = GradientForm::kSymmetric;
-      const ClosedBox c = closed_box(dim, multires, 17);
-      const NeighborList nl = neighbours(m, c, dim);
-      const PressureForces f = pressure_forces(m, c.P, nl);
+      const PressureForces f = box_forces(dim, multires, GradientForm::kSymmetric);
       const Vec3 sum = f.fluid + f.body + f.walls;
       std::printf("%dD%s symmetric: |sum| / sum|pair| = %.2e (|F_body| %.3g N, |F_walls| %.3g N, sum|pair| %.3g N)\n",
                   dim, multires ? " multires" : "", sum.norm() / f.scale, f.body.norm(), f.walls.norm(), f.scale);
@@ -171,11 +175,7 @@ TEST(Momentum, MinGradientDoesNotBalance) {
   // sum|pair| = 2.1e-3 (2D, 31 N against |F_body| 45 N) and 3.5e-4 (3D, 2.0 N against 0.65 N),
   // against 1e-17 with `symmetric`; the bound 1e-6 is a million times the tolerance above.
   for (int dim : {2, 3}) {
-    MpsModel m = test::model(dim, 2.1, dim == 2 ? 4.0 : 3.1);
-    m.gradient_form = GradientForm::kMin;
-    const ClosedBox c = closed_box(dim, true, 17);
-    const NeighborList nl = neighbours(m, c, dim);
-    const PressureForces f = pressure_forces(m, c.P, nl);
+    const PressureForces f = box_forces(dim, true, GradientForm::kMin);
     const Vec3 sum = f.fluid + f.body + f.walls;
     std::printf("%dD multires min: |sum| / sum|pair| = %.3e, |sum| = %.3g N, |F_body| = %.3g N\n", dim,
                 sum.norm() / f.scale, sum.norm(), f.body.norm());
