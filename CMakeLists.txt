@@ -51,6 +51,7 @@ add_library(mrmps_core STATIC
   src/io.cpp
   src/series.cpp
   src/probes.cpp
+  src/gauges.cpp
   src/body.cpp
   src/checkpoint.cpp
   src/run_control.cpp

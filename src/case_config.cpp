@@ -351,6 +351,25 @@ void read_probes(Config& c, CaseParams& p) {
   }
 }
 
+void read_gauges(Config& c, CaseParams& p) {
+  std::set<std::string> names;
+  const std::size_t n = c.count("gauges");
+  const int H = p.dim - 1;  // horizontal components
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::string path = "gauges." + std::to_string(k);
+    GaugeSpec s;
+    s.name = read_name(c, path + ".name", names);
+    s.position = c.require_vec(path + ".position", H);  // the vertical component stays 0
+    for (int d = 0; d < H; ++d)
+      if (!(s.position[d] > p.tank.min[d] && s.position[d] < p.tank.max[d]))
+        c.fail(path + ".position", "the gauge line lies outside the tank (tank " + num(p.tank.min[d]) + " .. " +
+                                       num(p.tank.max[d]) + " along axis " + std::to_string(d) + ")");
+    s.interval = c.get_double(path + ".interval", p.series_interval);
+    if (s.interval < 0) c.fail(path + ".interval", "must not be negative");
+    p.gauges.push_back(s);
+  }
+}
+
 /// The analytic volume of a body (area x 1 m in 2D; a 3D cylinder spans the tank width).
 double body_volume(const BodySpec& b, int dim) {
   const double pi = 3.14159265358979323846;
@@ -542,6 +561,7 @@ CaseParams read_case(const std::string& file, const std::vector<std::string>& ov
   p.progress_seconds = c.get_double("output.progress_seconds", 5.0);
 
   read_probes(c, p);
+  read_gauges(c, p);
   read_bodies(c, p);
   p.checkpoint_interval = c.get_double("checkpoint.interval", 0.0);
   if (p.checkpoint_interval < 0) c.fail("checkpoint.interval", "must not be negative (0: off)");

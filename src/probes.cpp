@@ -28,29 +28,16 @@ void ProbeSet::declare(SeriesWriter& w, double reference_pressure, double refere
 }
 
 void ProbeSet::sample(MPI_Comm comm, const MpsModel& m, const Particles& P, double t, SeriesWriter* w) {
-  const double eps = 1e-12 * std::max(1.0, std::abs(t));
-  std::vector<std::size_t> due;
+  const std::vector<std::size_t> due = schedule_.due(t);
+  if (due.empty()) return;  // the same on every rank: the schedule and t are replicated
   std::vector<Vec3> points;
-  for (std::size_t k = 0; k < specs_.size(); ++k) {
-    if (specs_[k].interval > 0 && t < next_[k] - eps) continue;
-    due.push_back(k);
-    points.push_back(specs_[k].position);
-    while (specs_[k].interval > 0 && next_[k] <= t + eps) next_[k] += specs_[k].interval;
-  }
-  if (due.empty()) return;  // the same on every rank: next_ and t are replicated
+  for (std::size_t k : due) points.push_back(specs_[k].position);
   std::vector<double> local, global(2 * points.size(), 0.0);
   probe_sums(m, P, points, local);
   MPI_Reduce(local.data(), global.data(), static_cast<int>(local.size()), MPI_DOUBLE, MPI_SUM, 0, comm);
   if (!w) return;
   for (std::size_t q = 0; q < due.size(); ++q)
     w->append(index_.at(due[q]), t, {probe_pressure(global[2 * q], global[2 * q + 1])});
-}
-
-void ProbeSet::resume(double t) {
-  for (std::size_t k = 0; k < specs_.size(); ++k) {
-    const double dt = specs_[k].interval;
-    next_[k] = dt > 0 ? dt * (std::floor(t / dt + 1e-9) + 1) : 0;
-  }
 }
 
 }  // namespace mrmps

@@ -3,6 +3,7 @@
 #include "mrmps/series.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "mrmps/domain.hpp"
 #include "mrmps/io.hpp"
@@ -11,6 +12,7 @@ namespace mrmps {
 namespace {
 
 const hsize_t kChunkRows = 256;
+const char* const kGroups[] = {"/probes", "/gauges", "/bodies"};
 
 void h5check(herr_t e, const std::string& what) {
   if (e < 0) throw RunError("HDF5 error in series.h5: " + what);
@@ -87,11 +89,29 @@ hsize_t rows_until(hid_t group, double t) {
 
 }  // namespace
 
+std::vector<std::size_t> SampleSchedule::due(double t) {
+  const double eps = 1e-12 * std::max(1.0, std::abs(t));
+  std::vector<std::size_t> out;
+  for (std::size_t k = 0; k < interval_.size(); ++k) {
+    if (interval_[k] > 0 && t < next_[k] - eps) continue;
+    out.push_back(k);
+    while (interval_[k] > 0 && next_[k] <= t + eps) next_[k] += interval_[k];
+  }
+  return out;
+}
+
+void SampleSchedule::resume(double t) {
+  for (std::size_t k = 0; k < interval_.size(); ++k) {
+    const double dt = interval_[k];
+    next_[k] = dt > 0 ? dt * (std::floor(t / dt + 1e-9) + 1) : 0;
+  }
+}
+
 void SeriesWriter::create() {
   const std::string tmp = path_ + ".tmp";
   const hid_t f = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   if (f < 0) throw RunError("cannot create " + tmp);
-  for (const char* g : {"/probes", "/bodies"}) {
+  for (const char* g : kGroups) {
     const hid_t id = H5Gcreate2(f, g, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
     h5check(id < 0 ? -1 : H5Gclose(id), std::string("create group ") + g);
   }
@@ -102,7 +122,7 @@ void SeriesWriter::create() {
 
 void SeriesWriter::resume(double t) {
   File f(path_);
-  for (const char* top : {"/probes", "/bodies"}) {
+  for (const char* top : kGroups) {
     if (H5Lexists(f.id, top, H5P_DEFAULT) <= 0) {
       const hid_t id = H5Gcreate2(f.id, top, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
       h5check(id < 0 ? -1 : H5Gclose(id), std::string("create group ") + top);
@@ -148,6 +168,10 @@ std::size_t SeriesWriter::declare(const std::string& group, std::vector<Column> 
 std::size_t SeriesWriter::add_probe(const std::string& name, const Vec3& x, double p_ref, double H) {
   return declare("/probes/" + name, {{"time", 1}, {"pressure", 1}},
                  {{"position", {x[0], x[1], x[2]}}, {"reference_pressure", {p_ref}}, {"reference_height", {H}}});
+}
+
+std::size_t SeriesWriter::add_gauge(const std::string& name, const Vec3& x) {
+  return declare("/gauges/" + name, {{"time", 1}, {"height", 1}}, {{"position", {x[0], x[1], x[2]}}});
 }
 
 std::size_t SeriesWriter::add_body(const std::string& name, double mass) {

@@ -51,7 +51,7 @@ CellGrid search_grid(const CellGrid& domain_grid, double h) {
 
 Simulation::Simulation(MPI_Comm comm, const CaseParams& p, std::ostream& log)
     : comm_(comm), p_(p), log_(log), model_(MpsModel::from_case(p)), ppe_(comm), series_(p.out_dir),
-      probes_(p.probes), bodies_(p.bodies, p.dim, p.body_force) {
+      probes_(p.probes), gauges_(p.gauges, p), bodies_(p.bodies, p.dim, p.body_force) {
   MPI_Comm_rank(comm_, &rank_);
   MPI_Comm_size(comm_, &nranks_);
   baseline_rss_kb_ = peak_rss_kb();
@@ -96,20 +96,29 @@ void Simulation::initial_state(const CellGrid& grid) {
   setup_series();
 }
 
+bool Simulation::has_series() const { return !p_.probes.empty() || !p_.gauges.empty() || !p_.bodies.empty(); }
+
 void Simulation::setup_series() {
-  // series.h5 exists when the case has probes or bodies; rank 0 writes it.
-  if (rank_ != 0 || (p_.probes.empty() && p_.bodies.empty())) return;
+  // series.h5 exists when the case has probes, gauges or bodies; rank 0 writes it.
+  if (rank_ != 0 || !has_series()) return;
   writer_ = std::make_unique<SeriesWriter>(p_.out_dir + "/series.h5");
   writer_->create();
+  declare_series();
+}
+
+void Simulation::declare_series() {
   const double H = p_.reference_height;
   probes_.declare(*writer_, model_.rho * model_.gravity.norm() * H, H);
+  gauges_.declare(*writer_);
   bodies_.declare(*writer_, p_.series_interval);
 }
 
 void Simulation::record_series() {
-  // Probes (collective: one MPI_Reduce) and bodies (replicated state) at the current time.
+  // Probes and gauges (collective: one MPI_Reduce each) and bodies (replicated state) at the
+  // current time.
   ScopedPhase s(timers_, kOutput);
   probes_.sample(comm_, model_, P_, t_, writer_.get());
+  gauges_.sample(comm_, P_, t_, writer_.get());
   bodies_.sample(t_, writer_.get());
 }
 

@@ -72,14 +72,13 @@ void Simulation::restore(const CellGrid& grid) {
     bodies_.set_state(s);
   }
   // series.h5 (rank 0) keeps its rows with time <= t_; the next samples follow the schedule.
-  if (rank_ == 0 && (!p_.probes.empty() || !p_.bodies.empty())) {
+  if (rank_ == 0 && has_series()) {
     writer_ = std::make_unique<SeriesWriter>(p_.out_dir + "/series.h5");
     writer_->resume(t_);
-    const double H = p_.reference_height;
-    probes_.declare(*writer_, model_.rho * model_.gravity.norm() * H, H);
-    bodies_.declare(*writer_, p_.series_interval);
+    declare_series();
   }
   probes_.resume(t_);
+  gauges_.resume(t_);
   bodies_.resume(t_);
 
   char line[512];

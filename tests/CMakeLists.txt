@@ -83,6 +83,18 @@ mrmps_label_validation(run_hydrostatic_2d check_hydrostatic_2d run_hydrostatic_3
 mrmps_run(run_probes_2d 1 hydrostatic_2d.yaml time.end=0.2 output.interval=0.1)
 mrmps_check(check_probes_2d run_probes_2d ${CMAKE_CURRENT_SOURCE_DIR}/check_series.py probes ${RUNS}/run_probes_2d
             --expect mid:0.15 bottom:0.2875 --from 0.1 --tol 0.02)
+# Water-height gauges (gauges.hpp) in the 3D hydrostatic tank (depth 0.1 m, l0 = 0.01), 0.1 s at
+# np 1: every sample within l0/2 of the depth, the documented uncertainty of the level (top of
+# the connected column = particle centre + L/2; measured: 0.0980 .. 0.1000 m, the column settles
+# by 0.2 l0). G2 is off-centre with its own interval. series_to_csv writes their CSV files.
+set(GAUGES_3D "gauges=[{name: G1, position: [0.1, 0.05]}, {name: G2, position: [0.035, 0.02], interval: 0.02}]")
+mrmps_run(run_gauges_3d 1 hydrostatic_3d.yaml time.end=0.1 output.interval=0.1 ${GAUGES_3D})
+mrmps_check(check_gauges_3d run_gauges_3d ${CMAKE_CURRENT_SOURCE_DIR}/check_series.py gauges ${RUNS}/run_gauges_3d
+            --expect G1:0.1 G2:0.1 --tol 0.005)
+add_test(NAME series_to_csv_gauges COMMAND ${PYTHON_FOR_TESTS} ${CMAKE_SOURCE_DIR}/scripts/series_to_csv
+         ${RUNS}/run_gauges_3d --out ${RUNS}/run_gauges_3d/csv)
+set_tests_properties(series_to_csv_gauges PROPERTIES FIXTURES_REQUIRED run_gauges_3d
+                     PASS_REGULAR_EXPRESSION "gauge_G1.csv: [1-9][0-9]* rows[^\n]*\n[^\n]*gauge_G2.csv: 6 rows")
 # A failing run keeps its series: time.dt 0.02 s makes a particle leave the domain in step 3
 # (exit 3); the rows of t = 0, 0.02, 0.04 were flushed at the failure (no field output then).
 add_test(NAME run_failing_series COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/expect_status.sh 3 ${MPIRUN} 2 ${MPIRUN_PRE}
@@ -122,10 +134,12 @@ foreach(np 1 2)
 endforeach()
 
 # Rank invariance: 30 steps at KSP rtol 1e-10, np 1, 2, 4; fields by particle id, and the
-# series of two probes and of a fixed body in the water column. (A moving body agrees to
+# series of two probes, of two gauges (one in the column, one in the front's path) and of a
+# fixed body in the water column. (A moving body agrees to
 # 1e-5 only: a body surface particle's PND crosses the free-surface threshold in one run and
 # not in the other; docs/numerics.md.)
 set(SERIES_OVERRIDES "probes=[{name: P1, position: [0.584, 0.012]}, {name: P2, position: [0.0, 0.1]}]"
+    "gauges=[{name: H1, position: [0.05]}, {name: H2, position: [0.16]}]"
     "bodies=[{name: B, min: [0.06, 0.12], max: [0.10, 0.16], density: 1000, motion: fixed}]")
 foreach(np 1 2 4)
   mrmps_run(run_invariance_np_${np} ${np} dambreak_2d.yaml particles.spacing=0.004 time.max_steps=30
@@ -200,6 +214,14 @@ mrmps_bad(body_density_and_mass "key 'bodies.0': give exactly one of 'density' a
 mrmps_bad(probe_name_twice "key 'probes.1.name': the name 'a' is used twice"
           ${CMAKE_SOURCE_DIR}/cases/hydrostatic_2d.yaml
           "probes=[{name: a, position: [0.1, 0.1]}, {name: a, position: [0.2, 0.1]}]")
+set(H3 ${CMAKE_SOURCE_DIR}/cases/hydrostatic_3d.yaml)
+mrmps_bad(gauge_no_position "key 'gauges.0.position': missing required key" ${H3} "gauges=[{name: G}]")
+mrmps_bad(gauge_position_length "key 'gauges.0.position': expected a list of 2 numbers" ${H3}
+          "gauges=[{name: G, position: [0.1, 0.05, 0.02]}]")
+mrmps_bad(gauge_name_twice "key 'gauges.1.name': the name 'G' is used twice" ${H3}
+          "gauges=[{name: G, position: [0.1, 0.05]}, {name: G, position: [0.15, 0.05]}]")
+mrmps_bad(gauge_outside "key 'gauges.0.position': the gauge line lies outside the tank .*axis 1" ${H3}
+          "gauges=[{name: G, position: [0.1, 0.5]}]")
 mrmps_bad(body_shape "line 17.*key 'bodies.0.shape': must be 'box', 'cylinder' or 'sphere'" ${D}/bad_body_shape.yaml)
 
 
@@ -264,10 +286,10 @@ mrmps_check(check_restart_np_1 "run_restart_straight;run_restart_np_1"
 # OUTDIR/status = finished by check_restart_dir: a pass regex replaces the exit-code test).
 set_tests_properties(run_restart_second PROPERTIES PASS_REGULAR_EXPRESSION
                      "restart: from [^\n]*000020.h5, step 20, t 0.00945[^\n]*same partition")
-# The same with a moving body and probes: the body state is in the checkpoint, series.h5 keeps
+# The same with a moving body, probes and a gauge: the body state is in the checkpoint, series.h5 keeps
 # its rows up to the checkpoint and goes on; fields and series bitwise equal.
 set(RESTART_BODY_KEYS bodies.0.motion=vertical bodies.0.density=700 output.interval=0 output.every_steps=10
-    -pressure_ksp_rtol 1e-10)
+    "gauges=[{name: G, position: [0.1]}]" -pressure_ksp_rtol 1e-10)
 mrmps_run(run_restart_body_straight 2 body_fixed_2d.yaml ${RESTART_BODY_KEYS} time.max_steps=40)
 mrmps_run(run_restart_body_first 2 body_fixed_2d.yaml ${RESTART_BODY_KEYS} time.max_steps=20 checkpoint.every_steps=20)
 mrmps_run(run_restart_body_second 2 body_fixed_2d.yaml ${RESTART_BODY_KEYS} time.max_steps=40

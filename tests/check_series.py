@@ -1,8 +1,11 @@
 #!/usr/bin/python3
-"""Checks of OUTDIR/series.h5 (probe and body time series).
+"""Checks of OUTDIR/series.h5 (probe, gauge and body time series).
 
   probes OUTDIR --expect NAME:DEPTH ... --from T --tol R
       time-averaged probe pressure over t >= T within R of rho g DEPTH; times start at 0
+      and increase.
+  gauges OUTDIR --expect NAME:DEPTH ... --tol D
+      every sample of each gauge within D [m] of the water depth DEPTH; times start at 0
       and increase.
   failed OUTDIR --times T0 T1 ...
       the file opens and every probe holds exactly the rows at these times (a failed run).
@@ -35,7 +38,7 @@ def body(f, name):
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("what", choices=["probes", "failed", "fall", "buoyancy", "drift"])
+    ap.add_argument("what", choices=["probes", "gauges", "failed", "fall", "buoyancy", "drift"])
     ap.add_argument("outdir")
     ap.add_argument("--expect", nargs="*", default=[])
     ap.add_argument("--times", nargs="*", type=float, default=[])
@@ -71,6 +74,21 @@ def main():
                        p[late].min(), p[late].max(), "ok" if good else "FAIL"))
             if not ok:
                 fail("probe pressure off")
+        elif a.what == "gauges":
+            ok = True
+            for e in a.expect:
+                name, depth = e.split(":")
+                g = f["gauges/" + name]
+                t, h = g["time"][:], g["height"][:]
+                if len(t) == 0 or t[0] != 0 or np.any(np.diff(t) <= 0):
+                    fail(name + ": times do not start at 0 and increase")
+                err = np.abs(h - float(depth)).max()
+                good = err <= a.tol
+                ok = ok and good
+                print("%-8s %d samples; height %.5f .. %.5f m, depth %.5f m, largest error %.5f m (limit %.5f)  %s" %
+                      (name, len(t), h.min(), h.max(), float(depth), err, a.tol, "ok" if good else "FAIL"))
+            if not ok:
+                fail("gauge height off")
         elif a.what == "failed":
             for name, g in f["probes"].items():
                 t = g["time"][:]

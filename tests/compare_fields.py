@@ -2,7 +2,7 @@
 """Compare the last field outputs of two runs by particle id (rank invariance).
 
 Pressure: max |p_a - p_b| / max |p_a|; position: max |x_a - x_b| / max |x_a|. Both below --rtol.
-With series.h5 in both runs, also every probe pressure and body position, velocity and
+With series.h5 in both runs, also every probe pressure, gauge height and body position, velocity and
 force series: max |a - b| / max |a| below --rtol, with the same times.
 --exact (restart on the same rank count): every field output of both runs, every dataset and
 the time and step attributes, bitwise equal after ordering by id; the same number of outputs.
@@ -79,7 +79,7 @@ def compare_series(a, b):
         return True
     good = True
     with h5py.File(pa, "r") as fa, h5py.File(pb, "r") as fb:
-        for top, names in (("probes", ["pressure"]), ("bodies", ["position", "velocity", "force"])):
+        for top, names in (("probes", ["pressure"]), ("gauges", ["height"]), ("bodies", ["position", "velocity", "force"])):
             for g in fa.get(top, {}):
                 ta, tb = fa[top][g]["time"][:], fb[top][g]["time"][:]
                 if len(ta) != len(tb) or np.abs(ta - tb).max(initial=0) > 1e-12 * max(1.0, ta.max(initial=0)):

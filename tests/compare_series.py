@@ -14,7 +14,7 @@ ap.add_argument("--atol", type=float, default=0.0)
 a = ap.parse_args()
 fa, fb = h5py.File(a.a + "/series.h5", "r"), h5py.File(a.b + "/series.h5", "r")
 ok, n = True, 0
-for kind in ("probes", "bodies"):
+for kind in ("probes", "gauges", "bodies"):
     for name in fa.get(kind, {}):
         for d in fa[kind][name]:
             x, y = fa[kind][name][d][:], fb[kind][name][d][:]

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 
 #include "mrmps/case_config.hpp"
@@ -70,4 +71,27 @@ TEST(CaseConfig, BadValueNamesKey) {
   }
   EXPECT_THROW(read_case(file, {"dimension=4"}), CaseError);
   EXPECT_THROW(read_case(file, {"noequals"}), CaseError);
+}
+
+TEST(CaseConfig, EveryCaseFileReads) {
+  // Every case under cases/ (the validation cases included) reads without error, so a
+  // renamed key or a bad value in a case file that no quick test runs is caught here.
+  int n = 0;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(MRMPS_CASES)) {
+    if (e.path().extension() != ".yaml") continue;
+    SCOPED_TRACE(e.path().string());
+    EXPECT_NO_THROW(read_case(e.path().string(), {"output.dir=/tmp/mrmps_test_every_case"}));
+    ++n;
+  }
+  EXPECT_GE(n, 14);
+}
+
+TEST(CaseConfig, GaugesAreRead) {
+  const auto file = write_case("gauges", kCase);
+  const CaseParams p = read_case(file, {"series.interval=0.01", "gauges=[{name: H1, position: [0.1]}, "
+                                                                "{name: H2, position: [0.3], interval: 0.002}]"});
+  ASSERT_EQ(p.gauges.size(), 2u);
+  EXPECT_EQ(p.gauges[0].position, Vec3(0.1, 0, 0));
+  EXPECT_EQ(p.gauges[0].interval, 0.01);
+  EXPECT_EQ(p.gauges[1].interval, 0.002);
 }

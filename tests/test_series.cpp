@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include "lattice.hpp"
+#include "mrmps/gauges.hpp"
 #include "mrmps/probes.hpp"
 #include "mrmps/series.hpp"
 
@@ -96,4 +97,78 @@ TEST(Probes, UniformPressureIsReadExactlyAndOnlyFluidCounts) {
   for (std::size_t i = 0; i < P.n_owned; ++i) P.pressure[i] = 1000.0 * P.position[i][1];
   probe_sums(m, P, {Vec3(6 * l0, 7 * l0, 0)}, s);
   EXPECT_NEAR(probe_pressure(s[0], s[1]), 1000.0 * 7 * l0, 1e-9);
+}
+
+namespace {
+
+/// A 3D case of tank 0.2 x 0.1 x 0.15 at l0 = 0.01 for the gauge bins.
+CaseParams gauge_case() {
+  return read_case(std::string(MRMPS_CASES) + "/hydrostatic_3d.yaml",
+                   {"output.dir=/tmp/x", "gauges=[{name: G, position: [0.1, 0.05]}]"});
+}
+
+double level_of(const Particles& P, const GaugeBins& g, const Vec3& point, double floor) {
+  std::vector<double> bins;
+  gauge_bins(P, g, {point}, bins);
+  return gauge_level(g, bins.data(), floor);
+}
+
+}  // namespace
+
+TEST(Gauges, ConnectedColumnIgnoresSprayAboveAGap) {
+  // A 3D column of 8 layers of l0 = 0.01 on the floor z = 0 (centres at (k + 1/2) l0): the
+  // level is its top, 0.08. A droplet 1.5 l0 above the top (gap l0 > l0/2) is not counted;
+  // one touching the top (gap 0.3 l0) is, and lifts the level by its size.
+  const CaseParams p = gauge_case();
+  const GaugeBins g = GaugeBins::from_case(p);
+  EXPECT_EQ(g.width, 0.01);
+  const double l0 = 0.01;
+  const Vec3 line(0.1, 0.05, 0);
+  Particles P;
+  int64_t id = 0;
+  for (int k = 0; k < 8; ++k)
+    for (int i = -2; i <= 2; ++i)
+      for (int j = -2; j <= 2; ++j)
+        P.push_back(Vec3(0.1 + i * l0, 0.05 + j * l0, (k + 0.5) * l0), Vec3::Zero(), 0, kFluid, l0, id++);
+  P.push_back(Vec3(0.1, 0.05, -0.5 * l0), Vec3::Zero(), 0, kWall, l0, id++);  // solids never count
+  P.n_owned = P.size_all();
+  EXPECT_NEAR(level_of(P, g, line, 0.0), 0.08, 1e-12);
+  P.push_back(Vec3(0.1, 0.05, 0.08 + 1.5 * l0), Vec3::Zero(), 0, kFluid, l0, id++);  // above a gap
+  P.n_owned = P.size_all();
+  EXPECT_NEAR(level_of(P, g, line, 0.0), 0.08, 1e-12);
+  P.push_back(Vec3(0.1 + 0.5 * l0, 0.05, 0.08 + 0.8 * l0), Vec3::Zero(), 0, kFluid, l0, id++);  // touching
+  P.n_owned = P.size_all();
+  // The touching droplet lifts the level to its top, 0.08 + 1.3 l0; the first one, now within
+  // l0 of that level, is connected too: top 0.08 + 2 l0.
+  EXPECT_NEAR(level_of(P, g, line, 0.0), 0.08 + 2 * l0, 1e-12);
+  // A line 2 l0 beside the column edge (outside every particle's radius L) is dry: the floor.
+  EXPECT_EQ(level_of(P, g, Vec3(0.1 + 4 * l0, 0.05, 0), 0.0), 0.0);
+  // Split over two "ranks" (owned halves), bins combined by max: the same level.
+  std::vector<double> a, b;
+  Particles lo = P, hi = P;
+  for (std::size_t i = 0; i < P.n_owned; ++i) (i % 2 ? lo : hi).kind[i] = kDummy;
+  gauge_bins(lo, g, {line}, a);
+  gauge_bins(hi, g, {line}, b);
+  for (std::size_t i = 0; i < a.size(); ++i) a[i] = std::max(a[i], b[i]);
+  EXPECT_NEAR(gauge_level(g, a.data(), 0.0), 0.08 + 2 * l0, 1e-12);
+}
+
+TEST(Series, GaugeRowsAreWrittenAndResumeDropsLaterRows) {
+  const std::string path = temp_file("gauge");
+  {
+    SeriesWriter w(path);
+    w.create();
+    const std::size_t k = w.add_gauge("H1", Vec3(0.5, 0.25, 0));
+    for (int i = 0; i < 4; ++i) w.append(k, 0.1 * i, {0.3 - 0.01 * i});
+    w.flush();
+  }
+  SeriesWriter w(path);
+  w.resume(0.1 + 1e-12);
+  const std::size_t k = w.add_gauge("H1", Vec3(0.5, 0.25, 0));
+  EXPECT_EQ(w.rows(k), 2u);
+  w.append(k, 0.15, {0.2});
+  w.flush();
+  EXPECT_EQ(read_dataset(path, "/gauges/H1/time"), (std::vector<double>{0.0, 0.1, 0.15}));
+  EXPECT_EQ(read_dataset(path, "/gauges/H1/height"), (std::vector<double>{0.3, 0.29, 0.2}));
+  std::remove(path.c_str());
 }

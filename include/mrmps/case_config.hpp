@@ -92,6 +92,14 @@ struct ProbeSpec {
   double interval = 0;           ///< probes[].interval (simulated s; default series.interval; 0: every step)
 };
 
+/// A water-height gauge (case key gauges[]; docs/case-reference.md "Gauges"): the water
+/// level on the vertical line through a horizontal point.
+struct GaugeSpec {
+  std::string name;              ///< gauges[].name: the group /gauges/<name> of series.h5
+  Vec3 position = Vec3::Zero();  ///< gauges[].position: (x, y) in 3D, (x) in 2D; the vertical component is 0
+  double interval = 0;           ///< gauges[].interval (simulated s; default series.interval; 0: every step)
+};
+
 /// Shape and motion of a rigid body (case keys bodies[].shape, bodies[].motion).
 enum class BodyShape { kBox, kCylinder, kSphere };
 enum class BodyMotion { kFixed, kVertical };
@@ -158,6 +166,7 @@ struct CaseParams {
   long out_every_steps = 0;        ///< output.every_steps (0: off)
   double progress_seconds = 5;     ///< output.progress_seconds (wall clock)
   std::vector<ProbeSpec> probes;   ///< probes[]
+  std::vector<GaugeSpec> gauges;   ///< gauges[]
   std::vector<BodySpec> bodies;    ///< bodies[]
   BodyForceMethod body_force = BodyForceMethod::kSurface;  ///< body_force.method: surface | reaction | reaction_symmetric
   double series_interval = 0;      ///< series.interval (simulated s; 0: every step)

@@ -25,7 +25,7 @@ inline double probe_pressure(double sum_w, double sum_wp) { return sum_w > 0 ? s
 /// The probes of a case with their sampling times.
 class ProbeSet {
  public:
-  explicit ProbeSet(std::vector<ProbeSpec> specs) : specs_(std::move(specs)), next_(specs_.size(), 0.0) {}
+  explicit ProbeSet(std::vector<ProbeSpec> specs) : specs_(std::move(specs)), schedule_(intervals(specs_)) {}
 
   /// Declare every probe in `w` (rank 0): attributes position, rho g H and H.
   void declare(SeriesWriter& w, double reference_pressure, double reference_height);
@@ -36,11 +36,16 @@ class ProbeSet {
   std::size_t size() const { return specs_.size(); }
   /// After a restart at time t: the next samples at the first multiples of the intervals
   /// after t (the rows up to t are already in series.h5).
-  void resume(double t);
+  void resume(double t) { schedule_.resume(t); }
 
  private:
+  static std::vector<double> intervals(const std::vector<ProbeSpec>& s) {
+    std::vector<double> v;
+    for (const auto& x : s) v.push_back(x.interval);
+    return v;
+  }
   std::vector<ProbeSpec> specs_;
-  std::vector<double> next_;        ///< next sampling time of each probe
+  SampleSchedule schedule_;         ///< sampling times of the probes
   std::vector<std::size_t> index_;  ///< series index of each probe in the writer
 };
 

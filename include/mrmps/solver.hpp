@@ -19,6 +19,7 @@
 #include "mrmps/neighbor_search.hpp"
 #include "mrmps/operators.hpp"
 #include "mrmps/ppe.hpp"
+#include "mrmps/gauges.hpp"
 #include "mrmps/probes.hpp"
 #include "mrmps/series.hpp"
 #include "mrmps/run_control.hpp"
@@ -57,7 +58,7 @@ class Simulation {
   const Domain& domain() const { return *dom_; }
   PressureSolver& pressure_solver() { return ppe_; }
   const RigidBodies& bodies() const { return bodies_; }
-  /// OUTDIR/series.h5 (rank 0, when the case has probes or bodies; else null).
+  /// OUTDIR/series.h5 (rank 0, when the case has probes, gauges or bodies; else null).
   SeriesWriter* series_writer() { return writer_.get(); }
   long long global_count() const;
   /// True when run() stopped on a signal (a checkpoint was written).
@@ -76,8 +77,10 @@ class Simulation {
   void progress(bool force);
   void summary();
   std::string level_list() const;
-  // Time series (probes.cpp, body.cpp, series.cpp): rank 0 writes OUTDIR/series.h5.
+  // Time series (probes.cpp, gauges.cpp, body.cpp, series.cpp): rank 0 writes OUTDIR/series.h5.
+  bool has_series() const;
   void setup_series();
+  void declare_series();  ///< rank 0: probes, gauges and bodies in writer_
   void record_series();
   void flush_series();
 
@@ -100,6 +103,7 @@ class Simulation {
   PhaseTimers timers_;
   FieldSeries series_;
   ProbeSet probes_;
+  GaugeSet gauges_;
   RigidBodies bodies_;
   std::unique_ptr<SeriesWriter> writer_;
   std::vector<Vec3> work3_;
