@@ -114,17 +114,20 @@ mrmps_validation_run() {
 }
 
 # mrmps_validate_case ANALYSIS.py DEFAULT_CASE RUN_PREFIX [CASE.yaml] [--np N] [--out DIR]
-#                     [--validation DIR] [--analyse-only] [key=value ...]
-# The body of scripts/validate_dambreak_3d and validate_water_entry: run one case (default
-# DEFAULT_CASE, 2 ranks, OUTDIR runs/RUN_PREFIX_<case stem>), then scripts/ANALYSIS.py OUTDIR.
+#                     [--validation|--data DIR] [--figures DIR] [--analyse-only] [key=value ...]
+# The body of scripts/validate_dambreak_3d, validate_dambreak_obstacle_3d and
+# validate_water_entry: run one case (default DEFAULT_CASE, 2 ranks, OUTDIR
+# runs/RUN_PREFIX_<case stem>), then scripts/ANALYSIS.py OUTDIR; with --figures DIR the
+# analysis writes DIR/RUN_PREFIX_<case stem>_* (its --out-prefix) instead of OUTDIR/RUN_PREFIX*.
 mrmps_validate_case() {
   local analysis="$1" case_file="$2" prefix="$3"; shift 3
-  local np=2 out="" analyse_only=0 extra=() vdir=()
+  local np=2 out="" analyse_only=0 extra=() vdir=() figures=""
   while (($# > 0)); do
     case "$1" in
       --np) np="$2"; shift 2 ;;
       --out) out="$2"; shift 2 ;;
-      --validation) vdir=(--validation "$2"); shift 2 ;;
+      --validation|--data) vdir=(--validation "$2"); shift 2 ;;
+      --figures) figures="$(realpath -m "$2")"; mkdir -p "$figures"; shift 2 ;;
       --analyse-only) analyse_only=1; shift ;;
       *.yaml) case_file="$(realpath "$1")"; shift ;;
       *) extra+=("$1"); shift ;;
@@ -137,5 +140,7 @@ mrmps_validate_case() {
     mpi_env
     mrmps_validation_run "$np" "$case_file" "$out" "${extra[@]}"
   fi
-  /usr/bin/python3 "$mrmps_root/scripts/$analysis" "$out" "${vdir[@]}"
+  local fig=()
+  [[ -n "$figures" ]] && fig=(--out-prefix "$figures/${prefix}_$(basename "$case_file" .yaml)")
+  /usr/bin/python3 "$mrmps_root/scripts/$analysis" "$out" "${vdir[@]}" "${fig[@]}"
 }

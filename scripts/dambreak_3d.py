@@ -11,11 +11,9 @@ peak pressures and peak times with their errors. Writes <out-prefix>_pressure.pn
 <out-prefix>_snapshots.png and <out-prefix>.md (default prefix OUTDIR/dambreak_3d).
 """
 import argparse
-import glob
 import os
 import sys
 
-import h5py
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -23,33 +21,13 @@ import numpy as np  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from plot_fields import draw_particles, field_files  # noqa: E402
-
-G = 9.81
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-
-
-def probe(series, name):
-    with h5py.File(series, "r") as h:
-        g = h["probes"][name]
-        return g["time"][:], g["pressure"][:]
-
-
-def experiment(vdir, name):
-    d = np.loadtxt(os.path.join(vdir, f"buchner2002_dambreak2d_{name}_trixiparticles.csv"), delimiter=",",
-                   skiprows=1)
-    return d[:, 0], d[:, 1]
-
-
-def nearest_frame(outdir, t):
-    best = min(field_files(outdir), key=lambda f: abs(h5py.File(f, "r").attrs["time"] - t))
-    with h5py.File(best, "r") as h:
-        return {k: h[k][:] for k in ("position", "kind", "size", "pressure")} | {"time": float(h.attrs["time"])}
+from validation_series import DEFAULT_VALIDATION, G, nearest_frame, probe, read_csv  # noqa: E402
 
 
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("outdir")
-    ap.add_argument("--validation", default=os.path.join(ROOT, "..", "shared", "validation"))
+    ap.add_argument("--validation", default=DEFAULT_VALIDATION)
     ap.add_argument("--out-prefix")
     ap.add_argument("--height", type=float, default=0.6, help="water column height H [m]")
     ap.add_argument("--rho", type=float, default=1000.0)
@@ -66,7 +44,8 @@ def main():
     for ax, name in zip(axes, ("P1", "P2")):
         t, p = probe(series, name)
         tau, ps = t * scale_t, p / scale_p
-        te, pe = experiment(a.validation, name)
+        _, d = read_csv(os.path.join(a.validation, f"buchner2002_dambreak2d_{name}_trixiparticles.csv"))
+        te, pe = d[:, 0], d[:, 1]
         ax.plot(te, pe, "k.", ms=4, label=f"Buchner (2002), {name}")
         ax.plot(tau, ps, "r-", lw=1, label=f"mrmps, {name}")
         ax.set_ylabel("P / (rho g H)")
