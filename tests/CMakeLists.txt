@@ -95,6 +95,15 @@ add_test(NAME series_to_csv_gauges COMMAND ${PYTHON_FOR_TESTS} ${CMAKE_SOURCE_DI
          ${RUNS}/run_gauges_3d --out ${RUNS}/run_gauges_3d/csv)
 set_tests_properties(series_to_csv_gauges PROPERTIES FIXTURES_REQUIRED run_gauges_3d
                      PASS_REGULAR_EXPRESSION "gauge_G1.csv: [1-9][0-9]* rows[^\n]*\n[^\n]*gauge_G2.csv: 6 rows")
+# Smoke run of the MARIN dam break with a box (cases/dambreak_obstacle_3d/coarse.yaml, 38,939
+# particles): 10 steps at np 2, gauges every step. The reservoir gauge H4 reads the initial
+# depth 0.56 m within l0/2 = 0.02 m (the column has barely moved in 0.017 s), and at the field
+# outputs (steps 0 and 10) every gauge equals the level that scripts/validation_series.py
+# computes from the field file, the definition the validation script uses for runs without gauges.
+mrmps_run(run_obstacle_3d_smoke 2 dambreak_obstacle_3d/coarse.yaml time.max_steps=10 output.interval=0
+          output.every_steps=10 series.interval=0)
+mrmps_check(check_obstacle_3d_smoke run_obstacle_3d_smoke ${CMAKE_CURRENT_SOURCE_DIR}/check_series.py gauges
+            ${RUNS}/run_obstacle_3d_smoke --expect H4:0.56 --tol 0.02 --fields)
 # A failing run keeps its series: time.dt 0.02 s makes a particle leave the domain in step 3
 # (exit 3); the rows of t = 0, 0.02, 0.04 were flushed at the failure (no field output then).
 add_test(NAME run_failing_series COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/expect_status.sh 3 ${MPIRUN} 2 ${MPIRUN_PRE}

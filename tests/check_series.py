@@ -4,9 +4,11 @@
   probes OUTDIR --expect NAME:DEPTH ... --from T --tol R
       time-averaged probe pressure over t >= T within R of rho g DEPTH; times start at 0
       and increase.
-  gauges OUTDIR --expect NAME:DEPTH ... --tol D
+  gauges OUTDIR --expect NAME:DEPTH ... --tol D [--fields]
       every sample of each gauge within D [m] of the water depth DEPTH; times start at 0
-      and increase.
+      and increase. With --fields, also: at every field output, the level computed from the
+      field file by scripts/validation_series.py (the post-processing definition) equals the
+      gauge's row at that time to 1e-12 m (tank floor at z = 0, no obstacle under the line).
   failed OUTDIR --times T0 T1 ...
       the file opens and every probe holds exactly the rows at these times (a failed run).
   fall OUTDIR --body B --dt DT
@@ -36,6 +38,34 @@ def body(f, name):
     return g["time"][:], g["position"][:], g["velocity"][:], g["force"][:], float(g.attrs["mass"][0])
 
 
+def fields_match_gauges(outdir, f):
+    import glob
+    import os
+    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "scripts"))
+    from validation_series import gauge_level
+    files = sorted(glob.glob(os.path.join(outdir, "fields", "[0-9]*.h5")))
+    if not files:
+        fail("no field files in " + outdir)
+    n = 0
+    for path in files:
+        with h5py.File(path, "r") as h:
+            t, pos, kind, size = float(h.attrs["time"]), h["position"][:].reshape(-1, 3), h["kind"][:], h["size"][:]
+        dim = 3 if np.any(pos[:, 2] != 0) else 2
+        for name, g in f["gauges"].items():
+            times = g["time"][:]
+            k = np.nonzero(np.abs(times - t) <= 1e-12 * max(1.0, t))[0]
+            if len(k) == 0:
+                continue
+            level = gauge_level(pos, kind, size, g.attrs["position"], 0.0, dim)
+            h_series = g["height"][k[0]]
+            print("%s t %.6f: series %.12f m, from the field file %.12f m" % (name, t, h_series, level))
+            if abs(level - h_series) > 1e-12:
+                fail("gauge %s at t %g: series.h5 and the field file disagree" % (name, t))
+            n += 1
+    if n == 0:
+        fail("no gauge row at a field output time")
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("what", choices=["probes", "gauges", "failed", "fall", "buoyancy", "drift"])
@@ -51,6 +81,7 @@ def main():
     ap.add_argument("--rho", type=float, default=1000.0)
     ap.add_argument("--g", type=float, default=9.81)
     ap.add_argument("--vertical", type=int, default=1, help="vertical axis (1 in 2D, 2 in 3D)")
+    ap.add_argument("--fields", action="store_true")
     a = ap.parse_args()
     path = a.outdir + "/series.h5"
     with h5py.File(path, "r") as f:
@@ -89,6 +120,8 @@ def main():
                       (name, len(t), h.min(), h.max(), float(depth), err, a.tol, "ok" if good else "FAIL"))
             if not ok:
                 fail("gauge height off")
+            if a.fields:
+                fields_match_gauges(a.outdir, f)
         elif a.what == "failed":
             for name, g in f["probes"].items():
                 t = g["time"][:]
