@@ -16,8 +16,10 @@
 #     (0.021, 0.061, 0.101, 0.141 m); all at y = 0.471;
 #   gauges H1-H4 at the true x = 0.496, 0.992, 1.488, 2.638 and y = 0.5 (H4 is 0.602 m
 #     from the end wall instead of 0.582, and 0.638 m behind the initial front instead of 0.646).
-# Zones (first match wins): fine 0.02 around the box (x 0.48-1.04, y 0.16-0.84, z < 0.32);
-# 0.04 elsewhere.
+# Zones (first match wins): 0.02 around the box (x 0.48-1.04, y 0.16-0.84, z < 0.32), 0.04
+# elsewhere. Particles keep the size they are generated with, and no fluid starts in the 0.02
+# zone: it makes the box and the floor around it 0.02 walls (the box 8 particles high, the
+# probes 2 wall spacings apart), while all fluid is 0.04 (10,850 particles; 38,939 in all).
 #   scripts/validate_dambreak_obstacle_3d cases/dambreak_obstacle_3d/coarse.yaml
 dimension: 3
 fluid:

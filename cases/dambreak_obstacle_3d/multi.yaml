@@ -16,10 +16,14 @@
 #     (0.021, 0.061, 0.101, 0.141 m); all at y = 0.471;
 #   gauges H1-H4 at the true x = 0.496, 0.992, 1.488, 2.638 and y = 0.5 (H4 is 0.602 m
 #     from the end wall instead of 0.582, and 0.638 m behind the initial front instead of 0.646).
-# Zones (first match wins; faces on the 0.04 lattice): fine 0.01 around the box (x 0.56-0.96,
-# y 0.20-0.80, z < 0.24); medium 0.02 in a larger box around it (x 0.40-1.20, y 0.08-0.92,
-# z < 0.40) and along the floor of the front's path (x < 2.08, z < 0.12); 0.04 elsewhere (the
-# column, the air above).
+# Zones (first match wins; faces on the 0.04 lattice). Particles keep the size they are
+# generated with, so the fluid's sizes are set where it starts and the walls' where it goes:
+#   0.01: the lower front of the column (x 2.00-2.40, z < 0.12), where the surge front that
+#         hits the box comes from, and the box with the floor around it (x 0.56-0.96,
+#         y 0.20-0.80, z < 0.24; walls only);
+#   0.02: the floor strip z < 0.12 over the whole length (the floor the front runs on, and the
+#         lower column behind the fine part) and the column x 2.00-2.80, z < 0.24;
+#   0.04: the rest of the column and the walls above.
 #   scripts/validate_dambreak_obstacle_3d cases/dambreak_obstacle_3d/multi.yaml
 dimension: 3
 fluid:
@@ -30,9 +34,10 @@ particles:
   spacing: 0.04
 resolution:
   zones:
+    - {min: [2.0, 0.0, 0.0], max: [2.4, 1.0, 0.12], spacing: 0.01}
     - {min: [0.56, 0.20, 0.0], max: [0.96, 0.80, 0.24], spacing: 0.01}
-    - {min: [0.40, 0.08, 0.0], max: [1.20, 0.92, 0.40], spacing: 0.02}
-    - {min: [0.0, 0.0, 0.0], max: [2.08, 1.0, 0.12], spacing: 0.02}
+    - {min: [0.0, 0.0, 0.0], max: [3.24, 1.0, 0.12], spacing: 0.02}
+    - {min: [2.0, 0.0, 0.0], max: [2.8, 1.0, 0.24], spacing: 0.02}
 geometry:
   tank: {min: [0.0, 0.0, 0.0], max: [3.24, 1.0, 1.0]}
   fluid:
