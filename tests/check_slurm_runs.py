@@ -46,8 +46,8 @@ def check_scaling(a):
     if not csvs:
         return
     name = os.path.basename(csvs[0])
-    expect(re.fullmatch(r"\d{4}-\d\d-\d\d_\w+_N[0-9.]+[kM]?_r" + "-".join(map(str, ranks)) + r"\.csv", name) is not None,
-           f"CSV named DATE_CASE_NSIZE_r{'-'.join(map(str, ranks))}.csv: {name}")
+    expect(re.fullmatch(r"\d{4}-\d\d-\d\d_\w+_N[0-9.]+[kM]?_r" + "-".join(map(str, ranks)) + r"(_yield)?\.csv", name) is not None,
+           f"CSV named DATE_CASE_NSIZE_r{'-'.join(map(str, ranks))}[_yield].csv: {name}")
     png = csvs[0][:-4] + ".png"
     expect(os.path.exists(png) and open(png, "rb").read(8) == b"\x89PNG\r\n\x1a\n", f"PNG next to it: {png}")
     rows = list(csv.DictReader(open(csvs[0])))
