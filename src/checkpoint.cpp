@@ -222,16 +222,7 @@ std::string write_checkpoint(MPI_Comm comm, const CaseParams& p, const CellGrid&
     write_array_attribute(file, "body_state", H5T_NATIVE_DOUBLE, run.bodies.size(), run.bodies.data());
 
   // Particles: each rank's owned block, in its local order (rank order in the file).
-  const std::size_t m = P.n_owned;
-  std::vector<double> buf3;
-  auto vec3 = [&](const std::vector<Vec3>& v) { return pack_rows(v, m, buf3); };
-  const hsize_t T = total, O = offset, N = m;
-  write_dataset(file, "position", H5T_NATIVE_DOUBLE, T, O, N, 3, vec3(P.position));
-  write_dataset(file, "velocity", H5T_NATIVE_DOUBLE, T, O, N, 3, vec3(P.velocity));
-  write_dataset(file, "pressure", H5T_NATIVE_DOUBLE, T, O, N, 1, P.pressure.data());
-  write_dataset(file, "kind", H5T_NATIVE_INT32, T, O, N, 1, P.kind.data());
-  write_dataset(file, "size", H5T_NATIVE_DOUBLE, T, O, N, 1, P.size.data());
-  write_dataset(file, "id", H5T_NATIVE_INT64, T, O, N, 1, P.id.data());
+  write_particle_rows(file, total, offset, P);
 
   // Partition and field series: rank 0 writes them whole.
   const bool r0 = rank == 0;

@@ -53,6 +53,20 @@ void write_dataset(hid_t file, const char* name, hid_t type, hsize_t total, hsiz
   H5Dclose(dset);
 }
 
+void write_particle_rows(hid_t file, hsize_t total, hsize_t offset, const Particles& P) {
+  const std::size_t m = P.n_owned;
+  std::vector<double> buf3;
+  auto vec3 = [&](const std::vector<Vec3>& v) { return pack_rows(v, m, buf3); };
+  const hsize_t T = total, O = offset, N = m;
+  // Pressure first: it is what users look at.
+  write_dataset(file, "pressure", H5T_NATIVE_DOUBLE, T, O, N, 1, P.pressure.data());
+  write_dataset(file, "position", H5T_NATIVE_DOUBLE, T, O, N, 3, vec3(P.position));
+  write_dataset(file, "velocity", H5T_NATIVE_DOUBLE, T, O, N, 3, vec3(P.velocity));
+  write_dataset(file, "kind", H5T_NATIVE_INT32, T, O, N, 1, P.kind.data());
+  write_dataset(file, "size", H5T_NATIVE_DOUBLE, T, O, N, 1, P.size.data());
+  write_dataset(file, "id", H5T_NATIVE_INT64, T, O, N, 1, P.id.data());
+}
+
 void write_attribute(hid_t loc, const char* name, hid_t type, const void* v) {
   const hid_t space = H5Screate(H5S_SCALAR);
   const hid_t a = H5Acreate2(loc, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
@@ -84,18 +98,10 @@ void write_fields(MPI_Comm comm, const std::string& path, double time, long step
   write_attribute(file, "time", H5T_NATIVE_DOUBLE, &time);
   write_attribute(file, "step", H5T_NATIVE_INT64, &step64);
 
+  write_particle_rows(file, total, offset, P);  // pressure first
   const std::size_t m = P.n_owned;
-  std::vector<double> buf3;
-  auto vec3 = [&](const std::vector<Vec3>& v) { return pack_rows(v, m, buf3); };
   const hsize_t T = total, O = offset, N = m;
-  // Pressure first: it is what users look at.
-  write_dataset(file, "pressure", H5T_NATIVE_DOUBLE, T, O, N, 1, P.pressure.data());
-  write_dataset(file, "position", H5T_NATIVE_DOUBLE, T, O, N, 3, vec3(P.position));
-  write_dataset(file, "velocity", H5T_NATIVE_DOUBLE, T, O, N, 3, vec3(P.velocity));
   write_dataset(file, "number_density", H5T_NATIVE_DOUBLE, T, O, N, 1, P.number_density.data());
-  write_dataset(file, "kind", H5T_NATIVE_INT32, T, O, N, 1, P.kind.data());
-  write_dataset(file, "size", H5T_NATIVE_DOUBLE, T, O, N, 1, P.size.data());
-  write_dataset(file, "id", H5T_NATIVE_INT64, T, O, N, 1, P.id.data());
   std::vector<int32_t> surf(P.free_surface.begin(), P.free_surface.begin() + m);
   write_dataset(file, "free_surface", H5T_NATIVE_INT32, T, O, N, 1, surf.data());
   h5check(H5Fclose(file), "H5Fclose");

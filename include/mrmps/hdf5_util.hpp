@@ -20,6 +20,10 @@ void select_rows(hid_t fspace, hid_t mspace, const hsize_t* start, const hsize_t
 /// rank, `total` rows in all.
 void write_dataset(hid_t file, const char* name, hid_t type, hsize_t total, hsize_t offset, hsize_t n,
                    hsize_t cols, const void* data);
+/// The particle rows that field files and checkpoints both hold, pressure first: pressure,
+/// position, velocity, kind, size, id of the owned particles (collective; this rank's rows are
+/// [offset, offset + P.n_owned) of `total`).
+void write_particle_rows(hid_t file, hsize_t total, hsize_t offset, const Particles& P);
 /// Write a scalar attribute of `loc`.
 void write_attribute(hid_t loc, const char* name, hid_t type, const void* v);
 
