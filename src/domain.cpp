@@ -338,9 +338,8 @@ void Domain::exchange_cell_sizes(const Particles& P) {
   }
 }
 
-bool Domain::needed_by(const Particles& P, std::size_t i, long c, int slot, std::vector<long>& stencil) const {
+bool Domain::needed_by(const Particles& P, std::size_t i, int slot, const std::vector<long>& stencil) const {
   const Vec3& x = P.position[i];
-  grid_.stencil(c, stencil);
   for (long s : stencil) {
     if (cell_owner_[s] != neighbor_ranks_[slot] || !(foreign_lmax_[s] > 0)) continue;
     const auto a = grid_.coords(s);
@@ -362,11 +361,16 @@ void Domain::build_halo(Particles& P) {
   send_index_.assign(nn, {});
   std::vector<std::vector<ParticleRecord>> send(nn);
   if (halo_k_ > 0 && nn > 0) exchange_cell_sizes(P);
-  std::vector<long> stencil;
+  std::vector<long> stencil;  // of cell c_st: owned particles are sorted by cell
+  long c_st = -1;
   for (std::size_t i = 0; i < P.n_owned; ++i) {
     const long c = grid_.cell_of(P.position[i]);
+    if (halo_k_ > 0 && !cell_send_slots_[c].empty() && c != c_st) {
+      grid_.stencil(c, stencil);
+      c_st = c;
+    }
     for (int slot : cell_send_slots_[c]) {
-      if (halo_k_ > 0 && !needed_by(P, i, c, slot, stencil)) continue;
+      if (halo_k_ > 0 && !needed_by(P, i, slot, stencil)) continue;
       send_index_[slot].push_back(static_cast<int32_t>(i));
       send[slot].push_back(pack_record(P, i));
     }

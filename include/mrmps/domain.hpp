@@ -96,9 +96,9 @@ class Domain {
   /// Largest particle size of every owned cell next to another rank, sent to that rank;
   /// fills foreign_lmax_ for the cells of other ranks next to this one.
   void exchange_cell_sizes(const Particles& P);
-  /// True when owned particle i (in cell c) is within a pair radius of a cell of the rank
-  /// of `slot` (see set_halo_radius_factor).
-  bool needed_by(const Particles& P, std::size_t i, long c, int slot, std::vector<long>& stencil) const;
+  /// True when owned particle i is within a pair radius of a cell of the rank of `slot`
+  /// among `stencil`, the 3^D cells around i's cell (see set_halo_radius_factor).
+  bool needed_by(const Particles& P, std::size_t i, int slot, const std::vector<long>& stencil) const;
 
   MPI_Comm comm_;
   int rank_ = 0, size_ = 1;
