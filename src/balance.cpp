@@ -151,7 +151,7 @@ RebalanceReport rebalance(Domain& dom, Particles& P) {
 LoadBalancer::LoadBalancer(const Domain& dom, const Particles& P, double threshold, long check_every,
                            const std::string& out_dir)
     : threshold_(threshold), check_every_(check_every), nranks_(dom.nranks()) {
-  imbalance_ = max_imbalance_ = work_imbalance(dom.comm(), owned_work(P));
+  imbalance_ = max_imbalance_ = last_checked_ = work_imbalance(dom.comm(), owned_work(P));
   if (dom.rank() == 0 && nranks_ > 1 && check_every_ > 0 && !out_dir.empty()) {
     csv_.open(out_dir + "/balance.csv");
     csv_ << "step,time,imbalance,rebalanced,imbalance_after,cells_moved,work_moved,work_moved_naive,ms\n" << std::flush;
@@ -164,7 +164,11 @@ void LoadBalancer::after_step(Domain& dom, Particles& P, long step, double t, st
   if (nranks_ == 1 || check_every_ <= 0 || step % check_every_ != 0) return;
   RebalanceReport r;
   r.before = r.after = imbalance_;
-  if (imbalance_ > threshold_) {
+  // Rebalance before the threshold is crossed: when the imbalance plus the largest growth
+  // between two checks of the last kDriftWindow would exceed it at the next check.
+  drift_[checks_++ % kDriftWindow] = std::max(0.0, imbalance_ - last_checked_);
+  const double predicted = imbalance_ + *std::max_element(drift_.begin(), drift_.end());
+  if (predicted > threshold_) {
     r = rebalance(dom, P);
     imbalance_ = r.after;
     if (r.moved) {
@@ -184,6 +188,7 @@ void LoadBalancer::after_step(Domain& dom, Particles& P, long step, double t, st
       log << line << std::flush;
     }
   }
+  last_checked_ = imbalance_;
   if (csv_.is_open())
     csv_ << step << ',' << t << ',' << r.before << ',' << (r.moved ? 1 : 0) << ',' << r.after << ','
          << r.cells_moved << ',' << r.work_moved << ',' << r.work_moved_naive << ',' << r.ms << '\n'

@@ -7,6 +7,7 @@
 /// for the kinds that can be PPE rows (fluid, the first wall layer, body surfaces), i.e.
 /// fluid, wall and body-surface particles weigh 2, dummies 1.
 /// Imbalance = max over ranks of owned work / mean.
+#include <array>
 #include <mpi.h>
 
 #include <fstream>
@@ -67,7 +68,9 @@ struct RebalanceReport {
 RebalanceReport rebalance(Domain& dom, Particles& P);
 
 /// The balance checks of a run (case keys balance.threshold, balance.check_every): the
-/// imbalance after every step, a rebalance at checks where it exceeds the threshold, one
+/// imbalance after every step, a rebalance at checks where it could exceed the threshold by
+/// the next check (the current imbalance plus its largest growth between two of the last
+/// kDriftWindow checks), one
 /// log line per rebalance, and OUTDIR/balance.csv (rank 0, one row per check).
 class LoadBalancer {
  public:
@@ -86,6 +89,10 @@ class LoadBalancer {
   long check_every_;
   int nranks_;
   double imbalance_ = 1, max_imbalance_ = 1, total_ms_ = 0;
+  double last_checked_ = 1;  ///< imbalance after the last check (after its rebalance, if any)
+  static constexpr std::size_t kDriftWindow = 8;
+  std::array<double, kDriftWindow> drift_{};  ///< growth of the imbalance between checks
+  std::size_t checks_ = 0;
   long rebalances_ = 0;
   std::ofstream csv_;
 };
