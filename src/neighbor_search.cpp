@@ -85,7 +85,10 @@ void build_neighbor_list(const Particles& P, const CellGrid& grid, double radius
           }
         }
     }
-    std::sort(found.begin(), found.end(), [&](int32_t a, int32_t b) { return P.id[a] < P.id[b]; });
+    // By local index: owned particles are sorted by cell, so the PPE rows of the owned
+    // neighbours come in increasing order (the assembly then has no row to sort), and the
+    // order, hence every sum over neighbours, is a function of the rank's particle order.
+    std::sort(found.begin(), found.end());
     out.index.insert(out.index.end(), found.begin(), found.end());
     out.offset[i + 1] = out.index.size();
   }

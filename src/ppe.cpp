@@ -2,7 +2,10 @@
 /// Pressure Poisson equation, Eq 9, in the symmetric mass-scaled form of the method notes.
 #include "mrmps/ppe.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <tuple>
+#include <utility>
 #include <sstream>
 
 namespace mrmps {
@@ -142,47 +145,61 @@ PetscInt PressureSolver::number_unknowns(Particles& P, const Domain& dom, bool w
 
 namespace {
 
-/// An MPIAIJ matrix of n_local rows (of n_global), preallocated with the diagonal-block and
-/// off-diagonal-block counts of every local row.
-Mat create_preallocated(MPI_Comm comm, PetscInt n_local, PetscInt n_global, const std::vector<PetscInt>& d_nnz,
-                        const std::vector<PetscInt>& o_nnz) {
-  Mat A;
-  check(MatCreate(comm, &A), "MatCreate");
-  check(MatSetSizes(A, n_local, n_local, n_global, n_global), "MatSetSizes");
-  check(MatSetType(A, MATMPIAIJ), "MatSetType");
-  check(MatMPIAIJSetPreallocation(A, 0, d_nnz.data(), 0, o_nnz.data()), "MatMPIAIJSetPreallocation");
-  check(MatSetOption(A, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_TRUE), "MatSetOption");
-  return A;
+/// Sort the entries [b, e) of a CSR row by column, carrying the values.
+void sort_row(std::vector<PetscInt>& j, std::vector<PetscScalar>& a, std::size_t b, std::size_t e,
+              std::vector<std::pair<PetscInt, PetscScalar>>& scratch) {
+  if (std::is_sorted(j.begin() + b, j.begin() + e)) return;
+  scratch.clear();
+  for (std::size_t k = b; k < e; ++k) scratch.emplace_back(j[k], a[k]);
+  std::sort(scratch.begin(), scratch.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  for (std::size_t k = b; k < e; ++k) std::tie(j[k], a[k]) = scratch[k - b];
 }
-
-void assemble_matrix(Mat A) {
-  check(MatAssemblyBegin(A, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
-  check(MatAssemblyEnd(A, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
-}
-
-/// One row of A (or Ap), diagonal first, inserted with a single MatSetValues.
-struct Row {
-  std::vector<PetscInt> cols;
-  std::vector<PetscScalar> vals;
-  void start(PetscInt diag) {
-    cols.assign(1, diag);
-    vals.assign(1, 0.0);
-  }
-  void add(PetscInt col, double a) {
-    cols.push_back(col);
-    vals.push_back(-a);
-  }
-  void insert(Mat A, PetscInt row, bool only_diagonal) const {
-    const PetscInt n = only_diagonal ? 1 : static_cast<PetscInt>(cols.size());
-    check(MatSetValues(A, 1, &row, n, cols.data(), vals.data(), INSERT_VALUES), "MatSetValues");
-  }
-};
 
 }  // namespace
 
+void SplitCsr::clear(PetscInt row_begin, PetscInt row_end) {
+  begin_ = row_begin;
+  end_ = row_end;
+  di.assign(1, 0);
+  oi.assign(1, 0);
+  dj.clear();
+  da.clear();
+  oj.clear();
+  oa.clear();
+}
+
+void SplitCsr::end_row(PetscInt local_row, double diagonal, bool only_diagonal) {
+  const std::size_t b = static_cast<std::size_t>(di.back());
+  if (only_diagonal) {
+    dj.resize(b);
+    da.resize(b);
+    oj.resize(static_cast<std::size_t>(oi.back()));
+    oa.resize(oj.size());
+  }
+  // Columns in increasing order, as PETSc's AIJ rows (and hypre's conversion) expect.
+  sort_row(dj, da, b, dj.size(), scratch_);
+  sort_row(oj, oa, static_cast<std::size_t>(oi.back()), oj.size(), scratch_);
+  const auto pos = std::lower_bound(dj.begin() + b, dj.end(), local_row) - dj.begin();
+  dj.insert(dj.begin() + pos, local_row);
+  da.insert(da.begin() + pos, diagonal);
+  di.push_back(static_cast<PetscInt>(dj.size()));
+  oi.push_back(static_cast<PetscInt>(oj.size()));
+}
+
+Mat SplitCsr::create(MPI_Comm comm, PetscInt n_global) {
+  // PETSc keeps pointers to the arrays (no copy): they must not change until MatDestroy.
+  const PetscInt n = end_ - begin_;
+  Mat A;
+  check(MatCreateMPIAIJWithSplitArrays(comm, n, n, n_global, n_global, di.data(), dj.data(), da.data(), oi.data(),
+                                       oj.data(), oa.data(), &A),
+        "MatCreateMPIAIJWithSplitArrays");
+  return A;
+}
+
 void PressureSolver::assemble(const MpsModel& m, const PpeSettings& s, const Particles& P,
                               const NeighborList& nl, const std::vector<double>& div_v, double dt) {
-  // The last step's hierarchy and matrices go first, so they never coexist with the new ones.
+  // The last step's hierarchy and matrices go first, so they never coexist with the new ones
+  // (and the arrays of the matrices are free to be refilled).
   if (hypre_) check(KSPReset(ksp_), "KSPReset");
   if (A_) MatDestroy(&A_);
   if (Ap_) MatDestroy(&Ap_);
@@ -195,73 +212,55 @@ void PressureSolver::assemble(const MpsModel& m, const PpeSettings& s, const Par
   // GAMG's smoothers on A with eigenvalue bounds from Ap report an indefinite preconditioner
   // (measured: DIVERGED_INDEFINITE_PC at step 0).
   const bool sparse_pc = hypre_ && s.preconditioner_radius > 0 && s.preconditioner_radius < m.re_lap_factor;
-  auto near = [&](std::size_t i, int32_t j, const Pair& pr) {
-    return sparse_pc &&
-           pr.dist < pair_radius(s.preconditioner_radius * P.size[i], s.preconditioner_radius * P.size[j]);
-  };
-  // Pass 1: preallocation from the neighbour lists.
-  std::vector<PetscInt> d_nnz(n_local_, 1), o_nnz(n_local_, 0), pd_nnz, po_nnz;
-  if (sparse_pc) pd_nnz.assign(n_local_, 1), po_nnz.assign(n_local_, 0);
-  for (PetscInt k = 0; k < n_local_; ++k) {
-    const std::size_t i = row_particle_[k];
-    for_each_neighbor(m, P, nl, i, m.re_lap_factor, [&](int32_t j, const Pair& pr, double, double) {
-      if (P.ppe_row[j] < 0) return;
-      const bool owned = static_cast<std::size_t>(j) < P.n_owned;
-      ++(owned ? d_nnz[k] : o_nnz[k]);
-      if (near(i, j, pr)) ++(owned ? pd_nnz[k] : po_nnz[k]);
-    });
-  }
-  A_ = create_preallocated(comm_, n_local_, n_global_, d_nnz, o_nnz);
-  if (sparse_pc) Ap_ = create_preallocated(comm_, n_local_, n_global_, pd_nnz, po_nnz);
-  check(MatCreateVecs(A_, &x_, &b_), "MatCreateVecs");
-
-  // Pass 2: the rows and the right-hand side.
+  const PetscInt row_end = row_begin_ + n_local_;
+  a_rows_.clear(row_begin_, row_end);
+  p_rows_.clear(row_begin_, row_end);
   const double n0 = m.at_re.n0;
-  Row row, prow;
-  PetscScalar* b;
-  PetscScalar* x;
-  check(VecGetArray(b_, &b), "VecGetArray");
-  check(VecGetArray(x_, &x), "VecGetArray");
+  std::vector<double> rhs(n_local_);
   for (PetscInt k = 0; k < n_local_; ++k) {
     const std::size_t i = row_particle_[k];
     const double Li = P.size[i], scale = row_scale(m, Li);
-    row.start(row_begin_ + k);
-    if (sparse_pc) prow.start(row_begin_ + k);
     double diag = 0, pdiag = 0, dirichlet = 0;
     bool interface = false;  // a neighbour of another size: gamma_interface (section 2.2)
     for_each_neighbor(m, P, nl, i, m.re_lap_factor, [&](int32_t j, const Pair& pr, double W, double) {
       interface = interface || P.size[j] != Li;
       if (s.walls_unknown && is_dummy(P.kind[j])) return;  // dummies are not in the PPE
       const double a = scale * laplacian_coefficient(m, Li, P.size[j], W);
-      const bool pj = near(i, j, pr);
+      const bool pj = sparse_pc && pr.dist < pair_radius(s.preconditioner_radius * Li,
+                                                         s.preconditioner_radius * P.size[j]);
       diag += a;
       if (pj) pdiag += a;
       if (P.ppe_row[j] >= 0) {
-        row.add(P.ppe_row[j], a);
-        if (pj) prow.add(P.ppe_row[j], a);
+        a_rows_.add(P.ppe_row[j], -a);
+        if (pj) p_rows_.add(P.ppe_row[j], -a);
       } else if (is_solid(P.kind[j]) && !s.walls_unknown) {
         dirichlet += a * P.pressure[j];  // known solid pressure; free surface adds 0
       }
     });
     // An isolated unknown with no PPE neighbour: P = 0.
     const bool isolated = !(diag > 0);
-    row.vals[0] = isolated ? 1.0 : diag;
-    row.insert(A_, row_begin_ + k, isolated);
-    if (sparse_pc) {
-      prow.vals[0] = pdiag > 0 ? pdiag : row.vals[0];  // no near neighbour: A's diagonal
-      prow.insert(Ap_, row_begin_ + k, isolated);
-    }
+    const double a_diag = isolated ? 1.0 : diag;
+    a_rows_.end_row(k, a_diag, isolated);
+    if (sparse_pc) p_rows_.end_row(k, pdiag > 0 ? pdiag : a_diag, isolated);  // no near neighbour: A's
     // Eq 9 source: velocity divergence and PND deviation, times -m_i.
     const double gamma = interface ? s.gamma_interface : s.gamma;
     const double src = s.divergence_relaxation * (1.0 - gamma) * m.rho / dt * div_v[i] -
                        gamma * m.rho / (dt * dt) * (P.number_density[i] - n0) / n0;
-    b[k] = isolated ? 0.0 : -scale * src + dirichlet;
-    x[k] = P.pressure[i];
+    rhs[k] = isolated ? 0.0 : -scale * src + dirichlet;
+  }
+  A_ = a_rows_.create(comm_, n_global_);
+  if (sparse_pc) Ap_ = p_rows_.create(comm_, n_global_);
+  check(MatCreateVecs(A_, &x_, &b_), "MatCreateVecs");
+  PetscScalar* b;
+  PetscScalar* x;
+  check(VecGetArray(b_, &b), "VecGetArray");
+  check(VecGetArray(x_, &x), "VecGetArray");
+  for (PetscInt k = 0; k < n_local_; ++k) {
+    b[k] = rhs[k];
+    x[k] = P.pressure[row_particle_[k]];
   }
   check(VecRestoreArray(b_, &b), "VecRestoreArray");
   check(VecRestoreArray(x_, &x), "VecRestoreArray");
-  assemble_matrix(A_);
-  if (Ap_) assemble_matrix(Ap_);
 }
 
 PpeStats PressureSolver::solve(const PpeSettings& s, Particles& P, long step) {

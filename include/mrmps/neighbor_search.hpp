@@ -1,7 +1,8 @@
 #pragma once
 /// @file neighbor_search.hpp
-/// Cell-list neighbour search over owned + ghost particles. Lists are sorted by global id
-/// so that every sum over neighbours runs in an order independent of the partition.
+/// Cell-list neighbour search over owned + ghost particles. Lists are sorted by local index:
+/// a deterministic order for a given particle order (restarts on the same rank count are
+/// bitwise), and, since owned particles are sorted by cell, increasing PPE rows.
 #include <cstdint>
 #include <vector>
 
@@ -23,7 +24,7 @@ struct NeighborList {
 };
 
 /// Build neighbour lists of the owned particles: every j != i with |r_j - r_i| < the pair
-/// radius of (i, j) for `radius_factor` (the largest radius used: re_lap), sorted by id.
+/// radius of (i, j) for `radius_factor` (the largest radius used: re_lap), sorted by index.
 /// Any cell side works: each pair of levels scans the cells its pair radius reaches, so a
 /// grid with the finest pair radius as side keeps fine particles off the coarse radius.
 void build_neighbor_list(const Particles& P, const CellGrid& grid, double radius_factor,

@@ -5,6 +5,7 @@
 #include <petscksp.h>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "mrmps/domain.hpp"
@@ -36,6 +37,38 @@ inline bool is_unknown_kind(int32_t kind, bool walls_unknown) {
 }
 /// True for solid particles (wall, dummy, body): Dirichlet values in the PPE.
 inline bool is_solid(int32_t kind) { return kind != kFluid; }
+
+/// The local rows of a MATMPIAIJ matrix in PETSc's split CSR form: the diagonal block
+/// (columns of this rank's rows, numbered from the first of them) and the off-diagonal block
+/// (global columns), each row sorted by column. The matrix is created on these arrays without
+/// a copy (MatCreateMPIAIJWithSplitArrays), so the preallocation is exact and no value goes
+/// through MatSetValues' search of the row (measured: 10 ns per entry, more than half of the
+/// assembly on the 2D dam break). The arrays must stay unchanged until the matrix is destroyed.
+class SplitCsr {
+ public:
+  /// Start over for global rows [row_begin, row_end) of this rank.
+  void clear(PetscInt row_begin, PetscInt row_end);
+  /// An off-diagonal entry (global column `col`) of the current row.
+  void add(PetscInt col, double value) {
+    if (col >= begin_ && col < end_) {
+      dj.push_back(col - begin_);
+      da.push_back(value);
+    } else {
+      oj.push_back(col);
+      oa.push_back(value);
+    }
+  }
+  /// Close local row `local_row` with its diagonal; `only_diagonal` drops the other entries.
+  void end_row(PetscInt local_row, double diagonal, bool only_diagonal);
+  /// The matrix on these arrays (collective).
+  Mat create(MPI_Comm comm, PetscInt n_global);
+
+ private:
+  PetscInt begin_ = 0, end_ = 0;
+  std::vector<PetscInt> di{0}, dj, oi{0}, oj;
+  std::vector<PetscScalar> da, oa;
+  std::vector<std::pair<PetscInt, PetscScalar>> scratch_;
+};
 
 /// The assembled system of one step (matrix rows of this rank), kept for tests.
 class PressureSolver {
@@ -78,6 +111,7 @@ class PressureSolver {
   PetscInt row_begin_ = 0, n_local_ = 0, n_global_ = 0;
   PetscInt solved_local_ = -1, solved_global_ = -1;  ///< sizes of the last solve (KSP reuse)
   std::vector<int32_t> row_particle_;  ///< local row -> owned particle index
+  SplitCsr a_rows_, p_rows_;  ///< the arrays of A_ and Ap_
 };
 
 }  // namespace mrmps
