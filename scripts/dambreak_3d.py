@@ -7,7 +7,9 @@ Reads OUTDIR/series.h5 (/probes/P1, /probes/P2) and the experimental series
 (buchner2002_dambreak2d_P{1,2}_trixiparticles.csv in --validation, default
 ../shared/validation beside the repository). Plots P/(rho g H) against t sqrt(g/H) for both
 probes, renders side views at t = 0.50 s and 0.76 s coloured by pressure, and prints the
-peak pressures and peak times with their errors. Writes <out-prefix>_pressure.png,
+peak pressures and peak times with their errors, raw and over a 10 ms running mean (MPS pressure is spiky; the
+experimental series is sampled every ~25 ms), and the arrival time (first tau where the
+running mean exceeds 0.05 rho g H). Writes <out-prefix>_pressure.png,
 <out-prefix>_snapshots.png and <out-prefix>.md (default prefix OUTDIR/dambreak_3d).
 """
 import argparse
@@ -21,7 +23,11 @@ import numpy as np  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from plot_fields import draw_particles, field_files  # noqa: E402
-from validation_series import DEFAULT_VALIDATION, G, nearest_frame, probe, read_csv  # noqa: E402
+from validation_series import (DEFAULT_VALIDATION, G, nearest_frame, peak, probe, read_csv,  # noqa: E402
+                               running_mean)
+
+SMOOTH = 0.010  # s: running mean for the smoothed peaks
+ARRIVAL = 0.05  # P / (rho g H) that marks the arrival of the water at a probe
 
 
 def main():
@@ -39,28 +45,35 @@ def main():
     scale_t, scale_p = np.sqrt(G / a.height), a.rho * G * a.height
 
     fig, axes = plt.subplots(2, 1, figsize=(8, 6.5), sharex=True)
-    rows = ["| probe | exp. peak P/(rho g H) | sim. peak | error | exp. peak tau | sim. peak tau | tau error |",
-            "|---|---|---|---|---|---|---|"]
+    rows = ["| probe | exp. peak P/(rho g H) | sim. peak | error | sim. 10 ms mean peak | error | exp. peak tau | "
+            "sim. peak tau (10 ms mean) | tau error | exp. arrival tau | sim. arrival tau |",
+            "|---|---|---|---|---|---|---|---|---|---|---|"]
     for ax, name in zip(axes, ("P1", "P2")):
         t, p = probe(series, name)
         tau, ps = t * scale_t, p / scale_p
+        pm = running_mean(t, p, SMOOTH) / scale_p
         _, d = read_csv(os.path.join(a.validation, f"buchner2002_dambreak2d_{name}_trixiparticles.csv"))
         te, pe = d[:, 0], d[:, 1]
         ax.plot(te, pe, "k.", ms=4, label=f"Buchner (2002), {name}")
-        ax.plot(tau, ps, "r-", lw=1, label=f"mrmps, {name}")
+        ax.plot(tau, ps, "r-", lw=0.5, alpha=0.5, label=f"mrmps, {name}")
+        ax.plot(tau, pm, "b-", lw=1.2, label=f"mrmps, {name}, {1000 * SMOOTH:.0f} ms running mean")
         ax.set_ylabel("P / (rho g H)")
         ax.legend(fontsize=8)
         ax.grid(alpha=0.3)
-        # Peaks over the experimental window.
-        win = (tau >= te.min() - 0.5) & (tau <= te.max())
+        # Peaks over the experimental window; arrival: first crossing of ARRIVAL.
         ie = int(np.argmax(pe))
-        if win.any() and tau[win].max() >= te[ie]:
-            i = np.nonzero(win)[0][int(np.argmax(ps[win]))]
-            rows.append(f"| {name} | {pe[ie]:.3f} | {ps[i]:.3f} | {100 * (ps[i] / pe[ie] - 1):+.1f}% | "
-                        f"{te[ie]:.2f} | {tau[i]:.2f} | {tau[i] - te[ie]:+.2f} |")
+        arrival_e = te[np.argmax(pe > ARRIVAL)]
+        wet = pm > ARRIVAL
+        arrival_s = f"{tau[np.argmax(wet)]:.2f}" if wet.any() else "never"
+        if tau.max() >= te[ie]:
+            raw, _ = peak(tau, ps, te.min() - 0.5, te.max())
+            mean, tmean = peak(tau, pm, te.min() - 0.5, te.max())
+            rows.append(f"| {name} | {pe[ie]:.3f} | {raw:.3f} | {100 * (raw / pe[ie] - 1):+.1f}% | {mean:.3f} | "
+                        f"{100 * (mean / pe[ie] - 1):+.1f}% | {te[ie]:.2f} | {tmean:.2f} | {tmean - te[ie]:+.2f} | "
+                        f"{arrival_e:.2f} | {arrival_s} |")
         else:
-            rows.append(f"| {name} | {pe[ie]:.3f} | (run ends at tau {tau.max():.2f}, before the peak) | | "
-                        f"{te[ie]:.2f} | | |")
+            rows.append(f"| {name} | {pe[ie]:.3f} | (run ends at tau {tau.max():.2f}, before the peak) | | | | "
+                        f"{te[ie]:.2f} | | | {arrival_e:.2f} | {arrival_s} |")
     axes[-1].set_xlabel("t sqrt(g / H)")
     fig.suptitle(f"3D dam break, wall pressure ({os.path.basename(os.path.normpath(a.outdir))})", fontsize=10)
     fig.tight_layout()
