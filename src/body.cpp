@@ -27,7 +27,8 @@ double body_depth(const BodySpec& b, int dim, const Vec3& x) {
 }
 
 void append_body_particles(const BodySpec& b, int dim, const Vec3& origin, double L, int layers, const Box& region,
-                           Particles& P, int64_t& next_id, const std::function<bool(const Vec3&)>& keep) {
+                           Particles& P, int64_t& next_id, const std::function<bool(const Vec3&)>& keep,
+                           const std::function<bool(const Vec3&, int32_t, int64_t)>& store) {
   // Lattice index range of the body's bounding box, clipped to the region.
   std::array<long, 3> lo{0, 0, 0}, hi{0, 0, 0};
   for (int a = 0; a < dim; ++a) {
@@ -48,7 +49,9 @@ void append_body_particles(const BodySpec& b, int dim, const Vec3& origin, doubl
         const double d = body_depth(b, dim, x);
         if (d <= tol || d > layers * L + tol) continue;
         const int layer = static_cast<int>(std::ceil(d / L - 1e-9));
-        P.push_back(x, v0, 0.0, layer <= 1 ? kBody : kBodyDummy, L, next_id++);
+        const int32_t kind = layer <= 1 ? kBody : kBodyDummy;
+        const int64_t id = next_id++;
+        if (!store || store(x, kind, id)) P.push_back(x, v0, 0.0, kind, L, id);
       }
 }
 

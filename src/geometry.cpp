@@ -84,7 +84,7 @@ Lattice make_lattice(const CaseParams& p, double L) {
 
 /// Wall and dummy particles of one level: Chebyshev layers 1..wall_layers around the open
 /// points of its lattice (tank walls and obstacles), where the level owns the point.
-void add_solids(const Lattice& lat, Particles& P, int64_t& next_id) {
+void add_solids(const Lattice& lat, Particles& P, int64_t& next_id, const ParticleFilter& store) {
   const CaseParams& p = lat.p;
   const long nl = p.wall_layers;
   std::array<long, 3> lo{0, 0, 0}, hi{0, 0, 0};
@@ -97,12 +97,15 @@ void add_solids(const Lattice& lat, Particles& P, int64_t& next_id) {
     const int layer = lat.layer(i);
     if (layer == 0 || layer > nl) return;
     const Vec3 x = lat.position(i);
-    if (lat.owns(x)) P.push_back(x, Vec3::Zero(), 0.0, layer == 1 ? kWall : kDummy, lat.L, next_id++);
+    if (!lat.owns(x)) return;
+    const int32_t kind = layer == 1 ? kWall : kDummy;
+    const int64_t id = next_id++;
+    if (store(x, kind, id)) P.push_back(x, Vec3::Zero(), 0.0, kind, lat.L, id);
   });
 }
 
 /// Fluid particles of one level: open lattice points inside a fluid box and the level's zones.
-void add_fluid(const Lattice& lat, Particles& P, int64_t& next_id) {
+void add_fluid(const Lattice& lat, Particles& P, int64_t& next_id, const ParticleFilter& store) {
   const CaseParams& p = lat.p;
   for_each_point({0, 0, 0}, {lat.n[0] - 1, lat.n[1] - 1, p.dim == 3 ? lat.n[2] - 1 : 0},
                  [&](const std::array<long, 3>& i) {
@@ -113,7 +116,8 @@ void add_fluid(const Lattice& lat, Particles& P, int64_t& next_id) {
                      if (inside_body(body, p.dim, x)) return;
                    for (const auto& b : p.fluid)
                      if (b.contains(x)) {
-                       P.push_back(x, Vec3::Zero(), 0.0, kFluid, lat.L, next_id++);
+                       const int64_t id = next_id++;
+                       if (store(x, kFluid, id)) P.push_back(x, Vec3::Zero(), 0.0, kFluid, lat.L, id);
                        return;
                      }
                  });
@@ -122,13 +126,17 @@ void add_fluid(const Lattice& lat, Particles& P, int64_t& next_id) {
 }  // namespace
 
 Particles generate_particles(const CaseParams& p) {
+  return generate_particles(p, [](const Vec3&, int32_t, int64_t) { return true; });
+}
+
+Particles generate_particles(const CaseParams& p, const ParticleFilter& store) {
   // One lattice per resolution level (method notes 6); ids: all solids first, then fluid.
   std::vector<Lattice> lattices;
   for (double L : p.levels()) lattices.push_back(make_lattice(p, L));
   Particles P;
   int64_t next_id = 0;
-  for (const auto& lat : lattices) add_solids(lat, P, next_id);
-  for (const auto& lat : lattices) add_fluid(lat, P, next_id);
+  for (const auto& lat : lattices) add_solids(lat, P, next_id, store);
+  for (const auto& lat : lattices) add_fluid(lat, P, next_id, store);
   // Rigid bodies (body.cpp) on each level's lattice, at the points the level owns, in the
   // tank and the headroom above it.
   Box region = p.tank;
@@ -136,7 +144,7 @@ Particles generate_particles(const CaseParams& p) {
   for (const auto& lat : lattices)
     for (const auto& body : p.bodies)
       append_body_particles(body, p.dim, p.tank.min, lat.L, p.wall_layers, region, P, next_id,
-                            [&](const Vec3& x) { return lat.owns(x); });
+                            [&](const Vec3& x) { return lat.owns(x); }, store);
   P.n_owned = P.size_all();
   return P;
 }

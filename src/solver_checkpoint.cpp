@@ -61,7 +61,7 @@ void Simulation::restore(const CellGrid& grid) {
   // Bodies: the id -> body map from the case geometry (ids are stable), the state from the
   // checkpoint (inspect_checkpoint checked its size).
   if (!p_.bodies.empty()) {
-    bodies_.identify(generate_particles(p_));
+    bodies_.identify(generate_particles(p_, [](const Vec3&, int32_t kind, int64_t) { return is_body(kind); }));
     std::vector<BodyState> s(p_.bodies.size());
     for (std::size_t b = 0; b < s.size(); ++b)
       for (int d = 0; d < 3; ++d) {

@@ -25,10 +25,12 @@ inline bool inside_body(const BodySpec& b, int dim, const Vec3& x) { return body
 /// inside `region` whose depth d satisfies 0 < d <= layers L; layer ceil(d / L) = 1 is the
 /// surface (kBody, a PPE unknown like the first wall layer), deeper layers kBodyDummy.
 /// Ids are next_id, next_id + 1, ... (next_id is advanced). `keep` selects the points of
-/// this lattice (a resolution level keeps the points of its zones).
+/// this lattice (a resolution level keeps the points of its zones); `store`, when given,
+/// decides which of them are appended (ids count them all, as in generate_particles).
 void append_body_particles(const BodySpec& b, int dim, const Vec3& origin, double L, int layers, const Box& region,
                            Particles& P, int64_t& next_id,
-                           const std::function<bool(const Vec3&)>& keep = [](const Vec3&) { return true; });
+                           const std::function<bool(const Vec3&)>& keep = [](const Vec3&) { return true; },
+                           const std::function<bool(const Vec3&, int32_t, int64_t)>& store = nullptr);
 
 /// State of a body: centre (box centre, or circle / sphere centre), velocity, the force of
 /// the last step (Eq 22), all as 3-vectors; motion is vertical only.

@@ -1,16 +1,25 @@
 #pragma once
 /// @file geometry.hpp
 /// Initial particles from the case's primitives: a tank with wall layers, obstacles, fluid boxes.
+#include <functional>
+
 #include "mrmps/case_config.hpp"
 #include "mrmps/particles.hpp"
 
 namespace mrmps {
 
 /// All initial particles of the case, in a deterministic order: solid (wall, dummy) first,
-/// then fluid (none inside a body), then the bodies' particles (body.cpp); `id` is the index in that order. Every rank generates the same list.
+/// then fluid (none inside a body), then the bodies' particles (body.cpp); `id` is the index in that order.
 /// Solid lattice points take their layer from the Chebyshev distance (in lattice steps)
 /// to the nearest open point: layer 1 is `wall` (in the PPE), deeper layers are `dummy`,
 /// points deeper than geometry.tank.layers are not generated.
 Particles generate_particles(const CaseParams& p);
+
+/// Sees every generated particle (position, kind, id) and says whether to store it.
+using ParticleFilter = std::function<bool(const Vec3& x, int32_t kind, int64_t id)>;
+/// The same particles, same order and same ids, keeping only those `store` accepts: a rank
+/// builds its own cells without holding the whole set, and a filter that stores nothing
+/// visits them all (the work per cell, the body particles).
+Particles generate_particles(const CaseParams& p, const ParticleFilter& store);
 
 }  // namespace mrmps
