@@ -154,6 +154,7 @@ LoadBalancer::LoadBalancer(const Domain& dom, const Particles& P, double thresho
   imbalance_ = max_imbalance_ = last_checked_ = work_imbalance(dom.comm(), owned_work(P));
   if (dom.rank() == 0 && nranks_ > 1 && check_every_ > 0 && !out_dir.empty()) {
     csv_.open(out_dir + "/balance.csv");
+    csv_.precision(9);
     csv_ << "step,time,imbalance,rebalanced,imbalance_after,cells_moved,work_moved,work_moved_naive,ms\n" << std::flush;
   }
 }
@@ -164,10 +165,12 @@ void LoadBalancer::after_step(Domain& dom, Particles& P, long step, double t, st
   if (nranks_ == 1 || check_every_ <= 0 || step % check_every_ != 0) return;
   RebalanceReport r;
   r.before = r.after = imbalance_;
-  // Rebalance before the threshold is crossed: when the imbalance plus the largest growth
-  // between two checks of the last kDriftWindow would exceed it at the next check.
+  // Rebalance before the threshold is crossed: when the imbalance plus twice the largest
+  // growth between two checks of the last kDriftWindow would exceed it (growth is lumpy:
+  // particles migrate in groups; with once the growth the 2D dam break at l0 = 0.002 still
+  // reached 1.10000 at 2 ranks, docs/performance.md).
   drift_[checks_++ % kDriftWindow] = std::max(0.0, imbalance_ - last_checked_);
-  const double predicted = imbalance_ + *std::max_element(drift_.begin(), drift_.end());
+  const double predicted = imbalance_ + 2.0 * *std::max_element(drift_.begin(), drift_.end());
   if (predicted > threshold_) {
     r = rebalance(dom, P);
     imbalance_ = r.after;

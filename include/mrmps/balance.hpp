@@ -69,8 +69,8 @@ RebalanceReport rebalance(Domain& dom, Particles& P);
 
 /// The balance checks of a run (case keys balance.threshold, balance.check_every): the
 /// imbalance after every step, a rebalance at checks where it could exceed the threshold by
-/// the next check (the current imbalance plus its largest growth between two of the last
-/// kDriftWindow checks), one
+/// the next check (the current imbalance plus twice its largest growth between two of the
+/// last kDriftWindow checks), one
 /// log line per rebalance, and OUTDIR/balance.csv (rank 0, one row per check).
 class LoadBalancer {
  public:
