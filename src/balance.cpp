@@ -9,12 +9,14 @@
 
 namespace mrmps {
 
-std::vector<long> cell_work(const CellGrid& g, const Particles& P, std::size_t n) {
+std::vector<long> cell_work(const CellGrid& g, const Particles& P, std::size_t n, std::vector<long>* rows) {
   std::vector<long> w(g.count(), 0);
+  if (rows) rows->assign(g.count(), 0);
   for (std::size_t i = 0; i < n; ++i) {
     const long c = g.cell_of(P.position[i]);
     if (c < 0) throw RunError("particle id " + std::to_string(P.id[i]) + " lies outside the cell grid");
     w[c] += particle_work(P.kind[i]);
+    if (rows) (*rows)[c] += row_work(P.kind[i]);
   }
   return w;
 }
@@ -115,11 +117,13 @@ RebalanceReport rebalance(Domain& dom, Particles& P) {
   if (dom.nranks() == 1) return rep;
   const double t0 = MPI_Wtime();
   const int n = dom.nranks();
-  std::vector<long> work = cell_work(dom.grid(), P, P.n_owned);
+  std::vector<long> rows;
+  std::vector<long> work = cell_work(dom.grid(), P, P.n_owned, &rows);
   MPI_Allreduce(MPI_IN_PLACE, work.data(), static_cast<int>(work.size()), MPI_LONG, MPI_SUM, dom.comm());
+  MPI_Allreduce(MPI_IN_PLACE, rows.data(), static_cast<int>(rows.size()), MPI_LONG, MPI_SUM, dom.comm());
   const std::vector<int>& old_owner = dom.cell_owners();
   rep.before = rep.after = partition_imbalance(old_owner, work, n);
-  const std::vector<int> part = dom.metis_parts(work);
+  const std::vector<int> part = dom.metis_parts(work, &rows);
   std::vector<int> owner = remap_to_overlap(old_owner, part, work, n);
   const double after = partition_imbalance(owner, work, n);
   if (after < rep.before) {
@@ -165,12 +169,13 @@ void LoadBalancer::after_step(Domain& dom, Particles& P, long step, double t, st
   if (nranks_ == 1 || check_every_ <= 0 || step % check_every_ != 0) return;
   RebalanceReport r;
   r.before = r.after = imbalance_;
-  // Rebalance before the threshold is crossed: when the imbalance plus twice the largest
-  // growth between two checks of the last kDriftWindow would exceed it (growth is lumpy:
-  // particles migrate in groups; with once the growth the 2D dam break at l0 = 0.002 still
-  // reached 1.10000 at 2 ranks, docs/performance.md).
+  // Rebalance before the threshold is crossed: when the imbalance plus a margin would exceed
+  // it. The margin is twice the largest growth between two checks of the last kDriftWindow,
+  // and at least kMinMargin: growth is lumpy, since particles migrate in groups (one step of
+  // the 2D dam break at l0 = 0.002 grew by 0.00097 after steps of 0.0003; docs/performance.md).
   drift_[checks_++ % kDriftWindow] = std::max(0.0, imbalance_ - last_checked_);
-  const double predicted = imbalance_ + 2.0 * *std::max_element(drift_.begin(), drift_.end());
+  const double margin = std::max(kMinMargin, 2.0 * *std::max_element(drift_.begin(), drift_.end()));
+  const double predicted = imbalance_ + margin;
   if (predicted > threshold_) {
     r = rebalance(dom, P);
     imbalance_ = r.after;

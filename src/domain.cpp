@@ -56,15 +56,16 @@ Domain::Domain(MPI_Comm comm, const CellGrid& grid) : comm_(comm), grid_(grid) {
   cell_owner_.assign(grid_.count(), 0);
 }
 
-void Domain::partition(const std::vector<long>& work) { set_cell_owners(metis_parts(work)); }
+void Domain::partition(const std::vector<long>& work, const std::vector<long>* rows) { set_cell_owners(metis_parts(work, rows)); }
 
-std::vector<int> Domain::metis_parts(const std::vector<long>& work) const {
+std::vector<int> Domain::metis_parts(const std::vector<long>& work, const std::vector<long>* rows) const {
   const long nc = grid_.count();
   std::vector<int> part(nc, 0);
   if (size_ == 1) return part;
   if (rank_ == 0) {
     // Cell graph in CSR form, face neighbours only.
-    std::vector<idx_t> xadj(nc + 1, 0), adjncy, vwgt(nc);
+    const idx_t nw = rows ? 2 : 1;
+    std::vector<idx_t> xadj(nc + 1, 0), adjncy, vwgt(nc * nw);
     adjncy.reserve(nc * 2 * grid_.dim);
     for (long c = 0; c < nc; ++c) {
       const auto a = grid_.coords(c);
@@ -76,9 +77,10 @@ std::vector<int> Domain::metis_parts(const std::vector<long>& work) const {
           adjncy.push_back(static_cast<idx_t>(grid_.index(b)));
         }
       xadj[c + 1] = static_cast<idx_t>(adjncy.size());
-      vwgt[c] = static_cast<idx_t>(work[c]);  // particle work of the cell
+      vwgt[nw * c] = static_cast<idx_t>(work[c]);  // particle work of the cell
+      if (rows) vwgt[nw * c + 1] = static_cast<idx_t>((*rows)[c]);
     }
-    idx_t nvtxs = static_cast<idx_t>(nc), ncon = 1, nparts = size_, objval = 0;
+    idx_t nvtxs = static_cast<idx_t>(nc), ncon = nw, nparts = size_, objval = 0;
     idx_t options[METIS_NOPTIONS];
     METIS_SetDefaultOptions(options);
     options[METIS_OPTION_SEED] = 1;  // deterministic partitions

@@ -76,20 +76,22 @@ Simulation::Simulation(MPI_Comm comm, const CaseParams& p, std::ostream& log)
 void Simulation::initial_state(const CellGrid& grid) {
   // Particles of the case geometry, METIS partition, halo, PND, initial pressure and dt.
   // Two passes over the generated particles, so that no rank holds them all: the first
-  // stores only body particles and sums the work per cell for the partition, the second
+  // stores only body particles and sums the work and the PPE-row kinds per cell for the
+  // partition (two METIS constraints), the second
   // stores the particles of this rank's cells (ids are the same in both).
   const CaseParams& p = p_;
-  std::vector<long> work(grid.count(), 0);
+  std::vector<long> work(grid.count(), 0), rows(grid.count(), 0);
   const Particles body_particles = generate_particles(p, [&](const Vec3& x, int32_t kind, int64_t id) {
     const long c = grid.cell_of(x);
     if (c < 0) throw RunError("initial particle id " + std::to_string(id) + " lies outside the cell grid");
     work[c] += particle_work(kind);
+    rows[c] += row_work(kind);
     return is_body(kind);
   });
   dom_ = std::make_unique<Domain>(comm_, grid);
   dom_->set_halo_radius_factor(model_.re_lap_factor);  // ghosts within a pair radius only
   if (p.balance_skewed) dom_->set_cell_owners(skewed_slab_owners(grid, work, nranks_));
-  else dom_->partition(work);
+  else dom_->partition(work, &rows);
   bodies_.identify(body_particles);
   P_ = generate_particles(p, [&](const Vec3& x, int32_t, int64_t) { return dom_->owner(grid.cell_of(x)) == rank_; });
   timers_.enter(kHalo);

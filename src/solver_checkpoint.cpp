@@ -37,7 +37,9 @@ void Simulation::restore(const CellGrid& grid) {
     dom_->set_cell_owners(std::move(c.cell_owners));
     P_ = std::move(c.particles);
   } else {
-    dom_->partition(cell_work(grid, c.particles, c.particles.size_all()));  // work weights, as at start
+    std::vector<long> rows;
+    const std::vector<long> work = cell_work(grid, c.particles, c.particles.size_all(), &rows);
+    dom_->partition(work, &rows);  // work and row weights, as at start
     P_ = dom_->select_owned(c.particles);
   }
   c.particles = Particles();

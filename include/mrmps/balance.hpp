@@ -23,8 +23,13 @@ namespace mrmps {
 /// Work weight of one particle of `kind` (see the file comment).
 inline long particle_work(int32_t kind) { return kind == kFluid || is_wall_layer(kind) ? 2 : 1; }
 
-/// Work per cell of particles [0, n) of P, on this rank only (callers reduce over ranks).
-std::vector<long> cell_work(const CellGrid& g, const Particles& P, std::size_t n);
+/// 1 for the kinds that can be PPE rows, 0 for dummies: METIS's second constraint, so that
+/// the PPE rows are balanced as well as the particles (wall-heavy 3D tanks, docs/performance.md).
+inline long row_work(int32_t kind) { return particle_work(kind) - 1; }
+
+/// Work per cell of particles [0, n) of P, on this rank only (callers reduce over ranks);
+/// with `rows`, also the row_work per cell.
+std::vector<long> cell_work(const CellGrid& g, const Particles& P, std::size_t n, std::vector<long>* rows = nullptr);
 /// Work of the particles this rank owns.
 long owned_work(const Particles& P);
 /// max / mean over ranks of `work` (collective; 1 when the mean is 0).
@@ -70,7 +75,7 @@ RebalanceReport rebalance(Domain& dom, Particles& P);
 /// The balance checks of a run (case keys balance.threshold, balance.check_every): the
 /// imbalance after every step, a rebalance at checks where it could exceed the threshold by
 /// the next check (the current imbalance plus twice its largest growth between two of the
-/// last kDriftWindow checks), one
+/// last kDriftWindow checks, and at least kMinMargin), one
 /// log line per rebalance, and OUTDIR/balance.csv (rank 0, one row per check).
 class LoadBalancer {
  public:
@@ -91,6 +96,7 @@ class LoadBalancer {
   double imbalance_ = 1, max_imbalance_ = 1, total_ms_ = 0;
   double last_checked_ = 1;  ///< imbalance after the last check (after its rebalance, if any)
   static constexpr std::size_t kDriftWindow = 8;
+  static constexpr double kMinMargin = 0.002;  ///< smallest margin below the threshold
   std::array<double, kDriftWindow> drift_{};  ///< growth of the imbalance between checks
   std::size_t checks_ = 0;
   long rebalances_ = 0;

@@ -44,12 +44,14 @@ class Domain {
   Domain(MPI_Comm comm, const CellGrid& grid);
 
   /// Partition the cells with METIS_PartGraphKway on the cell graph (face neighbours),
-  /// vertex weights = `work` (global, per cell; balance.hpp). 1 rank: all cells own.
-  void partition(const std::vector<long>& work);
+  /// vertex weights = `work` (global, per cell; balance.hpp), and with `rows` a second
+  /// constraint (the PPE-row kinds per cell), balanced too. 1 rank: all cells own.
+  void partition(const std::vector<long>& work, const std::vector<long>* rows = nullptr);
   /// METIS_PartGraphKway parts (0 .. nranks-1) of the cell graph with vertex weights `work`
-  /// (global, per cell); computed on rank 0 and broadcast (collective, deterministic).
+  /// and, when given, `rows` (ncon = 2; global, per cell); computed on rank 0 and broadcast
+  /// (collective, deterministic).
   /// Throws RunError when METIS fails. 1 rank: all zeros.
-  std::vector<int> metis_parts(const std::vector<long>& work) const;
+  std::vector<int> metis_parts(const std::vector<long>& work, const std::vector<long>* rows = nullptr) const;
   /// Owner rank of every cell.
   const std::vector<int>& cell_owners() const { return cell_owner_; }
   /// Replace the owner of every cell (same on all ranks) and rebuild the neighbour sets;
