@@ -28,7 +28,7 @@ double body_depth(const BodySpec& b, int dim, const Vec3& x) {
 
 void append_body_particles(const BodySpec& b, int dim, const Vec3& origin, double L, int layers, const Box& region,
                            Particles& P, int64_t& next_id, const std::function<bool(const Vec3&)>& keep,
-                           const std::function<bool(const Vec3&, int32_t, int64_t)>& store) {
+                           const ParticleFilter& store) {
   // Lattice index range of the body's bounding box, clipped to the region.
   std::array<long, 3> lo{0, 0, 0}, hi{0, 0, 0};
   for (int a = 0; a < dim; ++a) {

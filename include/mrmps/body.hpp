@@ -30,7 +30,7 @@ inline bool inside_body(const BodySpec& b, int dim, const Vec3& x) { return body
 void append_body_particles(const BodySpec& b, int dim, const Vec3& origin, double L, int layers, const Box& region,
                            Particles& P, int64_t& next_id,
                            const std::function<bool(const Vec3&)>& keep = [](const Vec3&) { return true; },
-                           const std::function<bool(const Vec3&, int32_t, int64_t)>& store = nullptr);
+                           const ParticleFilter& store = nullptr);
 
 /// State of a body: centre (box centre, or circle / sphere centre), velocity, the force of
 /// the last step (Eq 22), all as 3-vectors; motion is vertical only.

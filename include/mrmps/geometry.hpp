@@ -1,8 +1,6 @@
 #pragma once
 /// @file geometry.hpp
 /// Initial particles from the case's primitives: a tank with wall layers, obstacles, fluid boxes.
-#include <functional>
-
 #include "mrmps/case_config.hpp"
 #include "mrmps/particles.hpp"
 
@@ -15,8 +13,6 @@ namespace mrmps {
 /// points deeper than geometry.tank.layers are not generated.
 Particles generate_particles(const CaseParams& p);
 
-/// Sees every generated particle (position, kind, id) and says whether to store it.
-using ParticleFilter = std::function<bool(const Vec3& x, int32_t kind, int64_t id)>;
 /// The same particles, same order and same ids, keeping only those `store` accepts: a rank
 /// builds its own cells without holding the whole set, and a filter that stores nothing
 /// visits them all (the work per cell, the body particles).

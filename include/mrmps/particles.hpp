@@ -3,11 +3,16 @@
 /// Particle storage: structure of arrays, owned particles first, ghosts after them.
 #include <Eigen/Core>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace mrmps {
 
 using Vec3 = Eigen::Vector3d;  ///< positions and vectors; z = 0 in 2D
+
+/// Sees a generated particle (position, kind, id) and says whether to store it
+/// (generate_particles, append_body_particles).
+using ParticleFilter = std::function<bool(const Vec3& x, int32_t kind, int64_t id)>;
 
 /// Particle kinds (output dataset `kind`). A rigid body has 3 layers like a wall: its outer
 /// layer (kBody) acts as the first wall layer, its inner layers (kBodyDummy) as dummies.
