@@ -9,15 +9,18 @@
 
 namespace mrmps {
 
+void add_cell_work(const CellGrid& g, const Vec3& x, int32_t kind, int64_t id, std::vector<long>& work,
+                   std::vector<long>* rows) {
+  const long c = g.cell_of(x);
+  if (c < 0) throw RunError("particle id " + std::to_string(id) + " lies outside the cell grid");
+  work[c] += particle_work(kind);
+  if (rows) (*rows)[c] += row_work(kind);
+}
+
 std::vector<long> cell_work(const CellGrid& g, const Particles& P, std::size_t n, std::vector<long>* rows) {
   std::vector<long> w(g.count(), 0);
   if (rows) rows->assign(g.count(), 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    const long c = g.cell_of(P.position[i]);
-    if (c < 0) throw RunError("particle id " + std::to_string(P.id[i]) + " lies outside the cell grid");
-    w[c] += particle_work(P.kind[i]);
-    if (rows) (*rows)[c] += row_work(P.kind[i]);
-  }
+  for (std::size_t i = 0; i < n; ++i) add_cell_work(g, P.position[i], P.kind[i], P.id[i], w, rows);
   return w;
 }
 

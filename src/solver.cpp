@@ -77,15 +77,12 @@ void Simulation::initial_state(const CellGrid& grid) {
   // Particles of the case geometry, METIS partition, halo, PND, initial pressure and dt.
   // Two passes over the generated particles, so that no rank holds them all: the first
   // stores only body particles and sums the work and the PPE-row kinds per cell for the
-  // partition (two METIS constraints), the second
-  // stores the particles of this rank's cells (ids are the same in both).
+  // partition (two METIS constraints), the second stores the particles of this rank's cells
+  // (ids are the same in both).
   const CaseParams& p = p_;
   std::vector<long> work(grid.count(), 0), rows(grid.count(), 0);
   const Particles body_particles = generate_particles(p, [&](const Vec3& x, int32_t kind, int64_t id) {
-    const long c = grid.cell_of(x);
-    if (c < 0) throw RunError("initial particle id " + std::to_string(id) + " lies outside the cell grid");
-    work[c] += particle_work(kind);
-    rows[c] += row_work(kind);
+    add_cell_work(grid, x, kind, id, work, &rows);
     return is_body(kind);
   });
   dom_ = std::make_unique<Domain>(comm_, grid);

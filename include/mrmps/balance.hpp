@@ -27,6 +27,11 @@ inline long particle_work(int32_t kind) { return kind == kFluid || is_wall_layer
 /// the PPE rows are balanced as well as the particles (wall-heavy 3D tanks, docs/performance.md).
 inline long row_work(int32_t kind) { return particle_work(kind) - 1; }
 
+/// Add one particle (position x, kind, id) to the work per cell (and, with `rows`, to the
+/// row_work per cell); throws RunError naming the id when x is outside the cell grid.
+void add_cell_work(const CellGrid& g, const Vec3& x, int32_t kind, int64_t id, std::vector<long>& work,
+                   std::vector<long>* rows);
+
 /// Work per cell of particles [0, n) of P, on this rank only (callers reduce over ranks);
 /// with `rows`, also the row_work per cell.
 std::vector<long> cell_work(const CellGrid& g, const Particles& P, std::size_t n, std::vector<long>* rows = nullptr);
