@@ -179,9 +179,13 @@ void LoadBalancer::after_step(Domain& dom, Particles& P, long step, double t, st
   drift_[checks_++ % kDriftWindow] = std::max(0.0, imbalance_ - last_checked_);
   const double margin = std::max(kMinMargin, 2.0 * *std::max_element(drift_.begin(), drift_.end()));
   const double predicted = imbalance_ + margin;
-  if (predicted > threshold_) {
+  // After METIS found no better partition, the next attempt waits until the imbalance has
+  // grown by kMinMargin over the one it could not improve (the cell grid limits the balance
+  // a partition can reach; no attempt, log line and METIS call every step).
+  if (predicted > threshold_ && imbalance_ > unimproved_ + kMinMargin) {
     r = rebalance(dom, P);
     imbalance_ = r.after;
+    unimproved_ = r.moved ? 0.0 : r.before;
     if (r.moved) {
       ++rebalances_;
       total_ms_ += r.ms;

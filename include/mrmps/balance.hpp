@@ -80,8 +80,9 @@ RebalanceReport rebalance(Domain& dom, Particles& P);
 /// The balance checks of a run (case keys balance.threshold, balance.check_every): the
 /// imbalance after every step, a rebalance at checks where it could exceed the threshold by
 /// the next check (the current imbalance plus twice its largest growth between two of the
-/// last kDriftWindow checks, and at least kMinMargin), one
-/// log line per rebalance, and OUTDIR/balance.csv (rank 0, one row per check).
+/// last kDriftWindow checks, and at least kMinMargin; after an attempt that found no better
+/// partition, only once the imbalance has grown by kMinMargin over the one it could not
+/// improve), one log line per attempt, and OUTDIR/balance.csv (rank 0, one row per check).
 class LoadBalancer {
  public:
   /// `out_dir` empty: no balance.csv. Collective (measures the initial imbalance).
@@ -100,6 +101,7 @@ class LoadBalancer {
   int nranks_;
   double imbalance_ = 1, max_imbalance_ = 1, total_ms_ = 0;
   double last_checked_ = 1;  ///< imbalance after the last check (after its rebalance, if any)
+  double unimproved_ = 0;    ///< imbalance METIS could not improve at the last attempt (0: none)
   static constexpr std::size_t kDriftWindow = 8;
   static constexpr double kMinMargin = 0.002;  ///< smallest margin below the threshold
   std::array<double, kDriftWindow> drift_{};  ///< growth of the imbalance between checks
