@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
+#include <fstream>
 #include <numeric>
 #include <tuple>
 
@@ -155,15 +157,71 @@ RebalanceReport rebalance(Domain& dom, Particles& P) {
   return rep;
 }
 
+namespace {
+
+const char* const kCsvHeader = "step,time,imbalance,rebalanced,imbalance_after,cells_moved,work_moved,work_moved_naive,ms,attempted";
+
+/// The header and the rows of `path` whose step is at most `last_step` (a restart drops the
+/// rows of the steps it repeats); nothing when the file is missing or has another header.
+std::string csv_rows_up_to(const std::string& path, long last_step) {
+  std::ifstream in(path);
+  std::string line, kept;
+  if (!std::getline(in, line)) return "";
+  if (line != kCsvHeader) {  // another version's columns: kept aside, not lost
+    in.close();
+    std::rename(path.c_str(), (path + ".prev").c_str());
+    return "";
+  }
+  kept = line + "\n";
+  while (std::getline(in, line))
+    if (!line.empty() && std::strtol(line.c_str(), nullptr, 10) <= last_step) kept += line + "\n";
+  return kept;
+}
+
+}  // namespace
+
 LoadBalancer::LoadBalancer(const Domain& dom, const Particles& P, double threshold, long check_every,
-                           const std::string& out_dir)
+                           const std::string& out_dir, long resume_step)
     : threshold_(threshold), check_every_(check_every), nranks_(dom.nranks()) {
   imbalance_ = max_imbalance_ = last_checked_ = work_imbalance(dom.comm(), owned_work(P));
   if (dom.rank() == 0 && nranks_ > 1 && check_every_ > 0 && !out_dir.empty()) {
-    csv_.open(out_dir + "/balance.csv");
-    csv_.precision(9);
-    csv_ << "step,time,imbalance,rebalanced,imbalance_after,cells_moved,work_moved,work_moved_naive,ms\n" << std::flush;
+    const std::string path = out_dir + "/balance.csv";
+    std::string kept = resume_step >= 0 ? csv_rows_up_to(path, resume_step) : "";
+    if (kept.empty()) kept = std::string(kCsvHeader) + "\n";
+    // Rewritten whole through a .tmp and a rename: a kill here leaves the old file. Rank 0
+    // alone must not throw here (the other ranks would wait in the next collective): where
+    // OUTDIR is not writable (unit tests without one) there is no balance.csv, as before.
+    bool written = false;
+    {
+      std::ofstream tmp(path + ".tmp", std::ios::trunc);
+      tmp << kept;
+      written = static_cast<bool>(tmp);
+    }
+    if (written && std::rename((path + ".tmp").c_str(), path.c_str()) == 0) {
+      csv_.open(path, std::ios::app);
+      csv_.precision(9);
+    }
   }
+}
+
+std::vector<double> LoadBalancer::history() const {
+  std::vector<double> h = {last_checked_, unimproved_, max_imbalance_, total_ms_, static_cast<double>(checks_),
+                           static_cast<double>(rebalances_)};
+  h.insert(h.end(), drift_.begin(), drift_.end());
+  return h;
+}
+
+void LoadBalancer::set_history(const std::vector<double>& h) {
+  if (h.size() != 6 + kDriftWindow)
+    throw RunError("balance history: " + std::to_string(h.size()) + " numbers, expected " +
+                   std::to_string(6 + kDriftWindow));
+  last_checked_ = h[0];
+  unimproved_ = h[1];
+  max_imbalance_ = std::max(max_imbalance_, h[2]);
+  total_ms_ = h[3];
+  checks_ = static_cast<std::size_t>(h[4]);
+  rebalances_ = static_cast<long>(h[5]);
+  std::copy(h.begin() + 6, h.end(), drift_.begin());
 }
 
 void LoadBalancer::after_step(Domain& dom, Particles& P, long step, double t, std::ostream& log) {
@@ -182,7 +240,8 @@ void LoadBalancer::after_step(Domain& dom, Particles& P, long step, double t, st
   // After METIS found no better partition, the next attempt waits until the imbalance has
   // grown by kMinMargin over the one it could not improve (the cell grid limits the balance
   // a partition can reach; no attempt, log line and METIS call every step).
-  if (predicted > threshold_ && imbalance_ > unimproved_ + kMinMargin) {
+  const bool attempted = predicted > threshold_ && imbalance_ > unimproved_ + kMinMargin;
+  if (attempted) {
     r = rebalance(dom, P);
     imbalance_ = r.after;
     unimproved_ = r.moved ? 0.0 : r.before;
@@ -206,7 +265,8 @@ void LoadBalancer::after_step(Domain& dom, Particles& P, long step, double t, st
   last_checked_ = imbalance_;
   if (csv_.is_open())
     csv_ << step << ',' << t << ',' << r.before << ',' << (r.moved ? 1 : 0) << ',' << r.after << ','
-         << r.cells_moved << ',' << r.work_moved << ',' << r.work_moved_naive << ',' << r.ms << '\n'
+         << r.cells_moved << ',' << r.work_moved << ',' << r.work_moved_naive << ',' << r.ms << ',' << (attempted ? 1 : 0)
+         << '\n'
          << std::flush;
 }
 

@@ -133,6 +133,7 @@ void read_info(hid_t file, CheckpointInfo& c, bool parallel) {
   r.ppe_iterations = iters;
   get_long("last_output_step", r.last_output_step);
   r.bodies = read_doubles_attribute(file, "body_state");
+  r.balance = read_doubles_attribute(file, "balance_state");  // absent in checkpoints before session 6
   const long long k = dataset_rows(file, "field_time");
   if (k < 0 || dataset_rows(file, "field_count") != k) throw RunError("datasets field_time, field_count");
   std::vector<double> t(k);
@@ -220,6 +221,8 @@ std::string write_checkpoint(MPI_Comm comm, const CaseParams& p, const CellGrid&
   write_array_attribute(file, "levels", H5T_NATIVE_DOUBLE, levels.size(), levels.data());
   if (!run.bodies.empty())
     write_array_attribute(file, "body_state", H5T_NATIVE_DOUBLE, run.bodies.size(), run.bodies.data());
+  if (!run.balance.empty())
+    write_array_attribute(file, "balance_state", H5T_NATIVE_DOUBLE, run.balance.size(), run.balance.data());
 
   // Particles: each rank's owned block, in its local order (rank order in the file).
   write_particle_rows(file, total, offset, P);

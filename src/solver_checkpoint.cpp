@@ -21,6 +21,7 @@ RunState Simulation::run_state() const {
   r.last_output_step = last_out_step_;
   for (const BodyState& b : bodies_.state())
     for (const Vec3* v : {&b.centre, &b.velocity, &b.force}) r.bodies.insert(r.bodies.end(), v->data(), v->data() + 3);
+  r.balance = balancer_->history();
   return r;
 }
 
@@ -59,6 +60,9 @@ void Simulation::restore(const CellGrid& grid) {
   dt_start_ = r.dt_start;
   ppe_iterations_ = r.ppe_iterations;
   last_out_step_ = r.last_output_step;
+  // The balancer's history applies to the saved partition only (same rank count); the
+  // Simulation constructor hands it to the LoadBalancer it builds after this.
+  if (c.own_block) restored_balance_ = r.balance;
   series_.resume(comm_, c.info.fields);  // fields.xmf from the outputs before the checkpoint
   // Bodies: the id -> body map from the case geometry (ids are stable), the state from the
   // checkpoint (inspect_checkpoint checked its size).

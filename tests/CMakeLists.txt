@@ -277,7 +277,11 @@ set_tests_properties(slurm_restart_chain PROPERTIES ENVIRONMENT "${MPI_TEST_ENV}
 # every field output (steps 0, 10, ..., 40) is bitwise equal by particle id, and the series
 # continues (same files, fields.xmf, status). Restarted on 1 rank (METIS repartition), step 40
 # equals the straight run to the solver tolerance, as in the rank-invariance test.
-set(RESTART_KEYS particles.spacing=0.004 output.interval=0 output.every_steps=10 -pressure_ksp_rtol 1e-10)
+# balance.threshold=1.0: the check at step 1 calls METIS, which finds no better partition, and
+# the balancer's history (balance.hpp) must then hold off the next attempt across the restart
+# as it does in the straight run: balance.csv equal row by row (check_restart_balance).
+set(RESTART_KEYS particles.spacing=0.004 output.interval=0 output.every_steps=10 -pressure_ksp_rtol 1e-10
+    balance.threshold=1.0)
 set(RESTART_FROM restart=${RUNS}/run_restart_first/checkpoints/000020.h5)
 mrmps_run(run_restart_straight 2 dambreak_2d.yaml ${RESTART_KEYS} time.max_steps=40)
 mrmps_run(run_restart_first 2 dambreak_2d.yaml ${RESTART_KEYS} time.max_steps=20 checkpoint.every_steps=20)
@@ -287,6 +291,8 @@ mrmps_run(run_restart_np_1 1 dambreak_2d.yaml ${RESTART_KEYS} time.max_steps=40 
 set_tests_properties(run_restart_second run_restart_np_1 PROPERTIES FIXTURES_REQUIRED run_restart_first)
 mrmps_check(check_restart_exact "run_restart_straight;run_restart_second"
             ${CMAKE_CURRENT_SOURCE_DIR}/compare_fields.py ${RUNS}/run_restart_straight ${RUNS}/run_restart_first --exact)
+mrmps_check(check_restart_balance "run_restart_straight;run_restart_second"
+            ${CMAKE_CURRENT_SOURCE_DIR}/compare_balance.py ${RUNS}/run_restart_straight ${RUNS}/run_restart_first)
 mrmps_check(check_restart_dir run_restart_second ${CMAKE_CURRENT_SOURCE_DIR}/check_run_dir.py
             ${RUNS}/run_restart_first --status finished --checkpoint --min-fields 5)
 mrmps_check(check_restart_np_1 "run_restart_straight;run_restart_np_1"

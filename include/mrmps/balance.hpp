@@ -86,7 +86,10 @@ RebalanceReport rebalance(Domain& dom, Particles& P);
 class LoadBalancer {
  public:
   /// `out_dir` empty: no balance.csv. Collective (measures the initial imbalance).
-  LoadBalancer(const Domain& dom, const Particles& P, double threshold, long check_every, const std::string& out_dir);
+  /// `resume_step` >= 0 (a restart from that step): balance.csv keeps its rows up to that
+  /// step and goes on; otherwise a new balance.csv.
+  LoadBalancer(const Domain& dom, const Particles& P, double threshold, long check_every, const std::string& out_dir,
+               long resume_step = -1);
   /// After the migration of step `step` (collective).
   void after_step(Domain& dom, Particles& P, long step, double t, std::ostream& log);
   double imbalance() const { return imbalance_; }          ///< after the last step
@@ -94,6 +97,13 @@ class LoadBalancer {
   long rebalances() const { return rebalances_; }
   /// "load balance: ..." summary line.
   std::string summary() const;
+  /// The history the next checks depend on (last checked imbalance, the one METIS could not
+  /// improve, the drift window and its position) and the run's summary counts, as numbers
+  /// for a checkpoint (attribute balance_state, docs/output.md).
+  std::vector<double> history() const;
+  /// Continue from history() of a run on the same rank count (a restart): the checks then
+  /// act at the same steps as in the uninterrupted run. Throws RunError on a wrong size.
+  void set_history(const std::vector<double>& h);
 
  private:
   double threshold_;

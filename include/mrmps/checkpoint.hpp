@@ -25,6 +25,7 @@ struct RunState {
   long long ppe_iterations = 0;  ///< PPE iterations summed over all steps so far
   long last_output_step = -1;    ///< step of the last field output
   std::vector<double> bodies;    ///< per body: centre, velocity, force (9 numbers; attribute body_state)
+  std::vector<double> balance;   ///< LoadBalancer::history() (attribute balance_state; empty: none saved)
 };
 
 /// The header of a checkpoint: what a restart needs to check and to prepare OUTDIR.

@@ -113,6 +113,7 @@ class Simulation {
   long long ppe_iterations_ = 0;
   CheckpointSchedule checkpoints_;
   std::string last_checkpoint_, restart_note_;
+  std::vector<double> restored_balance_;  ///< LoadBalancer::history() of the checkpoint (same rank count)
   bool interrupted_ = false;
   long first_step_ = 0;     ///< step this process started from (0, or the checkpoint's)
   double first_time_ = 0;   ///< simulated time this process started from
