@@ -62,6 +62,13 @@ mrmps_check(check_hydrostatic_3d run_hydrostatic_3d ${CMAKE_CURRENT_SOURCE_DIR}/
 mrmps_run(run_dambreak_2d 2 dambreak_2d.yaml time.end=0.25 output.interval=0.005)
 mrmps_check(check_dambreak_2d_front run_dambreak_2d ${CMAKE_SOURCE_DIR}/scripts/dambreak_front.py
             ${RUNS}/run_dambreak_2d --validation ${MRMPS_VALIDATION_DIR} --check 0.05 --check-sets ko96)
+# Energy of the same run (scripts/energy): an inviscid collapse keeps its mechanical energy. Up to
+# t = 0.1 s (T = 1.16, before the front thins to a few particles) it changes by 0.07% here;
+# 0.5% leaves room for the step sequence of other rank counts and machines. Later the default
+# method loses energy at the thin front (3.5% by 0.145 s, docs/validation.md "Energy"), so the
+# check stops there.
+mrmps_check(check_dambreak_2d_energy run_dambreak_2d ${CMAKE_SOURCE_DIR}/scripts/energy
+            ${RUNS}/run_dambreak_2d --check-until 0.1 --tol 0.5)
 
 # Multi-resolution hydrostatic tank: fine bottom / coarse top, and the reverse.
 mrmps_run(run_hydrostatic_multires_2d 2 hydrostatic_multires_2d.yaml)
