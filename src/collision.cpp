@@ -5,7 +5,7 @@
 namespace mrmps {
 
 std::size_t apply_collisions(const MpsModel& m, const CollisionSettings& c, Particles& P, const NeighborList& nl,
-                             std::vector<Vec3>& work) {
+                             std::vector<Vec3>& work, double* kinetic_change) {
   work.assign(P.velocity.begin(), P.velocity.begin() + P.n_owned);
   std::size_t corrected = 0;
   for (std::size_t i = 0; i < P.n_owned; ++i) {
@@ -28,6 +28,7 @@ std::size_t apply_collisions(const MpsModel& m, const CollisionSettings& c, Part
     if (dv.squaredNorm() > 0) {
       work[i] = P.velocity[i] + dv;
       ++corrected;
+      if (kinetic_change) *kinetic_change += 0.5 * mi * (work[i].squaredNorm() - P.velocity[i].squaredNorm());
     }
   }
   std::copy(work.begin(), work.end(), P.velocity.begin());

@@ -18,7 +18,10 @@ TEST(Collision, ApproachingPairLosesNormalVelocityAndKeepsMomentum) {
   const Vec3 momentum = P.velocity[0] + P.velocity[1];
   std::vector<Vec3> work;
   const CollisionSettings c{true, 0.85, 0.2};
-  EXPECT_EQ(apply_collisions(m, c, P, nl, work), 2u);
+  double dke = 0;
+  EXPECT_EQ(apply_collisions(m, c, P, nl, work, &dke), 2u);
+  // Kinetic energy lost: (mu / 2) (1 - e^2) a^2 with the reduced mass mu = m / 2, a = 1.5.
+  EXPECT_NEAR(dke, -0.25 * m.mass(l0) * (1 - 0.2 * 0.2) * 1.5 * 1.5, 1e-14);
   EXPECT_NEAR((P.velocity[0] + P.velocity[1] - momentum).norm(), 0.0, 1e-15);  // equal masses
   // Relative normal velocity -1.5 (closing) becomes +0.2 * 1.5 (separating); tangential kept.
   EXPECT_NEAR(P.velocity[1][0] - P.velocity[0][0], 0.2 * 1.5, 1e-14);
