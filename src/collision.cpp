@@ -5,13 +5,13 @@
 namespace mrmps {
 
 std::size_t apply_collisions(const MpsModel& m, const CollisionSettings& c, Particles& P, const NeighborList& nl,
-                             std::vector<Vec3>& work, double* kinetic_change) {
+                             std::vector<Vec3>& work, CollisionEnergy* energy) {
   work.assign(P.velocity.begin(), P.velocity.begin() + P.n_owned);
   std::size_t corrected = 0;
   for (std::size_t i = 0; i < P.n_owned; ++i) {
     if (P.kind[i] != kFluid) continue;
     const double mi = m.mass(P.size[i]);
-    Vec3 dv = Vec3::Zero();
+    Vec3 dv = Vec3::Zero(), dv_solid = Vec3::Zero();
     for (const int32_t* it = nl.begin(i); it != nl.end(i); ++it) {
       const int32_t j = *it;
       const double limit = c.distance_ratio * 0.5 * (P.size[i] + P.size[j]);
@@ -22,13 +22,20 @@ std::size_t apply_collisions(const MpsModel& m, const CollisionSettings& c, Part
       const double approach = (P.velocity[i] - P.velocity[j]).dot(n);  // > 0: closing in
       if (approach <= 0) continue;
       // Share of the momentum exchange taken by i: m_j/(m_i+m_j); a solid j does not move.
-      const double share = P.kind[j] == kFluid ? m.mass(P.size[j]) / (mi + m.mass(P.size[j])) : 1.0;
-      dv -= (1.0 + c.restitution) * share * approach * n;
+      const bool fluid_j = P.kind[j] == kFluid;
+      const double share = fluid_j ? m.mass(P.size[j]) / (mi + m.mass(P.size[j])) : 1.0;
+      const Vec3 d = -(1.0 + c.restitution) * share * approach * n;
+      dv += d;
+      if (!fluid_j) dv_solid += d;
     }
     if (dv.squaredNorm() > 0) {
       work[i] = P.velocity[i] + dv;
       ++corrected;
-      if (kinetic_change) *kinetic_change += 0.5 * mi * (work[i].squaredNorm() - P.velocity[i].squaredNorm());
+      if (energy) {
+        const double ke = P.velocity[i].squaredNorm();
+        energy->total += 0.5 * mi * (work[i].squaredNorm() - ke);
+        energy->solid += 0.5 * mi * ((P.velocity[i] + dv_solid).squaredNorm() - ke);
+      }
     }
   }
   std::copy(work.begin(), work.end(), P.velocity.begin());

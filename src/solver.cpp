@@ -389,11 +389,15 @@ void Simulation::summary() {
   MPI_Reduce(&guard, &guard_sum, 1, MPI_LONG_LONG, MPI_SUM, 0, comm_);
   if (rank_ == 0 && guard_sum > 0)
     log_ << "wall guard: " << guard_sum << " fluid particle-steps put back across a solid face\n";
-  double coll[2] = {double(collision_count_), collision_energy_}, coll_sum[2] = {0, 0};
-  MPI_Reduce(coll, coll_sum, 2, MPI_DOUBLE, MPI_SUM, 0, comm_);
-  if (rank_ == 0 && coll_sum[0] > 0)
+  double coll[3] = {double(collision_count_), collision_energy_.total, collision_energy_.solid};
+  double coll_sum[3] = {0, 0, 0};
+  MPI_Reduce(coll, coll_sum, 3, MPI_DOUBLE, MPI_SUM, 0, comm_);
+  if (rank_ == 0 && coll_sum[0] > 0) {
+    const char* unit = p_.dim == 2 ? " J/m" : " J";
     log_ << "collisions: " << static_cast<long long>(coll_sum[0]) << " fluid particle-steps corrected, kinetic energy "
-         << coll_sum[1] << (p_.dim == 2 ? " J/m" : " J") << " (scripts/energy gives the fluid's total)\n";
+         << coll_sum[1] << unit << ", of it contacts with solids " << coll_sum[2] << unit
+         << " (scripts/energy gives the fluid's total)\n";
+  }
   if (rank_ == 0 && nb_sum[2] > 0)
     log_ << "neighbour search: " << nb_sum[0] / nb_sum[2] << " neighbours, " << nb_sum[1] / nb_sum[2]
          << " candidates visited per particle\n";

@@ -18,15 +18,35 @@ TEST(Collision, ApproachingPairLosesNormalVelocityAndKeepsMomentum) {
   const Vec3 momentum = P.velocity[0] + P.velocity[1];
   std::vector<Vec3> work;
   const CollisionSettings c{true, 0.85, 0.2};
-  double dke = 0;
-  EXPECT_EQ(apply_collisions(m, c, P, nl, work, &dke), 2u);
-  // Kinetic energy lost: (mu / 2) (1 - e^2) a^2 with the reduced mass mu = m / 2, a = 1.5.
-  EXPECT_NEAR(dke, -0.25 * m.mass(l0) * (1 - 0.2 * 0.2) * 1.5 * 1.5, 1e-14);
+  CollisionEnergy e;
+  EXPECT_EQ(apply_collisions(m, c, P, nl, work, &e), 2u);
+  // Kinetic energy lost: (mu / 2) (1 - e^2) a^2 with the reduced mass mu = m / 2, a = 1.5;
+  // no solid in contact.
+  EXPECT_NEAR(e.total, -0.25 * m.mass(l0) * (1 - 0.2 * 0.2) * 1.5 * 1.5, 1e-14);
+  EXPECT_EQ(e.solid, 0.0);
   EXPECT_NEAR((P.velocity[0] + P.velocity[1] - momentum).norm(), 0.0, 1e-15);  // equal masses
   // Relative normal velocity -1.5 (closing) becomes +0.2 * 1.5 (separating); tangential kept.
   EXPECT_NEAR(P.velocity[1][0] - P.velocity[0][0], 0.2 * 1.5, 1e-14);
   EXPECT_DOUBLE_EQ(P.velocity[0][1], 0.3);
   EXPECT_DOUBLE_EQ(P.velocity[1][1], 0.1);
+}
+
+TEST(Collision, ContactWithSolidReflectsTimesRestitutionAndCountsAsSolidEnergy) {
+  const double l0 = 0.01;
+  const MpsModel m = test::model(2, 2.1, 4.0);
+  Particles P;
+  P.push_back(Vec3(0, 0, 0), Vec3(1.0, 0.5, 0), 0, kFluid, l0, 0);
+  P.push_back(Vec3(0.8 * l0, 0, 0), Vec3(0, 0, 0), 0, kWall, l0, 1);  // immovable
+  P.n_owned = 2;
+  NeighborList nl;
+  build_neighbor_list(P, test::grid_for(2, 2, l0, m.re_lap(l0)), m.re_lap_factor, nl);
+  std::vector<Vec3> work;
+  CollisionEnergy e;
+  EXPECT_EQ(apply_collisions(m, CollisionSettings{true, 0.85, 0.2}, P, nl, work, &e), 1u);
+  EXPECT_NEAR(P.velocity[0][0], -0.2, 1e-14);  // normal velocity reversed times e
+  EXPECT_DOUBLE_EQ(P.velocity[0][1], 0.5);      // tangential kept
+  EXPECT_NEAR(e.total, -0.5 * m.mass(l0) * (1 - 0.2 * 0.2), 1e-14);
+  EXPECT_DOUBLE_EQ(e.solid, e.total);
 }
 
 TEST(Collision, SeparatingOrDistantPairsAreUntouched) {

@@ -19,11 +19,17 @@ struct CollisionSettings {
 /// Correct the velocities of owned fluid particles (Jacobi: every pair from the velocities
 /// before the call, so the result does not depend on the order or the partition; pairwise
 /// momentum-conserving between fluid particles; solids are immovable).
-/// Returns the number of owned particles corrected. With `kinetic_change`, adds to it the
-/// change of the owned fluid particles' kinetic energy, sum of m (|v'|^2 - |v|^2) / 2 in J (J
-/// per metre of span in 2D): what the model dissipates (docs/validation.md, "Energy").
+/// Kinetic energy change made by the collision model, in J (J per metre of span in 2D).
+struct CollisionEnergy {
+  double total = 0;  ///< sum over corrected fluid particles of m (|v'|^2 - |v|^2) / 2
+  double solid = 0;  ///< the part of contacts with solids: each particle's change had only those acted
+};
+
+/// Returns the number of owned particles corrected. With `energy`, adds to it the kinetic
+/// energy change of the owned fluid particles: what the model dissipates (docs/validation.md,
+/// "Energy").
 std::size_t apply_collisions(const MpsModel& m, const CollisionSettings& c, Particles& P, const NeighborList& nl,
-                             std::vector<Vec3>& work, double* kinetic_change = nullptr);
+                             std::vector<Vec3>& work, CollisionEnergy* energy = nullptr);
 
 /// Geometric guard of the solid boxes (case key collision.wall_guard, docs/numerics.md): the
 /// tank's inner faces (the top is open) and the obstacles. In 3D a fine fluid particle can slip

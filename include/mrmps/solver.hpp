@@ -95,7 +95,7 @@ class Simulation {
   WallGuard wall_guard_;
   long long wall_guard_count_ = 0;
   long long collision_count_ = 0;  ///< fluid particle-steps the collision model corrected (since start or restart)
-  double collision_energy_ = 0;    ///< kinetic energy change they made, owned particles (J; J/m in 2D)
+  CollisionEnergy collision_energy_;  ///< kinetic energy change they made, owned particles (J; J/m in 2D)
   std::unique_ptr<Domain> dom_;
   CellGrid search_grid_;
   Particles P_;
