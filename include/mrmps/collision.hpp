@@ -16,15 +16,15 @@ struct CollisionSettings {
   double restitution = 0.2;     ///< collision.restitution
 };
 
-/// Correct the velocities of owned fluid particles (Jacobi: every pair from the velocities
-/// before the call, so the result does not depend on the order or the partition; pairwise
-/// momentum-conserving between fluid particles; solids are immovable).
 /// Kinetic energy change made by the collision model, in J (J per metre of span in 2D).
 struct CollisionEnergy {
   double total = 0;  ///< sum over corrected fluid particles of m (|v'|^2 - |v|^2) / 2
   double solid = 0;  ///< the part of contacts with solids: each particle's change had only those acted
 };
 
+/// Correct the velocities of owned fluid particles (Jacobi: every pair from the velocities
+/// before the call, so the result does not depend on the order or the partition; pairwise
+/// momentum-conserving between fluid particles; solids are immovable).
 /// Returns the number of owned particles corrected. With `energy`, adds to it the kinetic
 /// energy change of the owned fluid particles: what the model dissipates (docs/validation.md,
 /// "Energy").
