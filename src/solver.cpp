@@ -67,11 +67,12 @@ Simulation::Simulation(MPI_Comm comm, const CaseParams& p, std::ostream& log)
   timers_.enter(kOther);
   const CellGrid grid = case_cell_grid(p);
   search_grid_ = search_grid(grid, model_.re_lap(l_min_));
+  std::vector<double> balance_history;
   if (p.restart.empty()) initial_state(grid);
-  else restore(grid);  // src/solver_checkpoint.cpp
+  else balance_history = restore(grid);  // src/solver_checkpoint.cpp
   balancer_ = std::make_unique<LoadBalancer>(*dom_, P_, p.balance_threshold, p.balance_check_every, p.out_dir,
                                              p.restart.empty() ? -1 : step_);
-  if (!restored_balance_.empty()) balancer_->set_history(restored_balance_);  // bitwise restarts
+  if (!balance_history.empty()) balancer_->set_history(balance_history);  // bitwise restarts
   checkpoints_ = CheckpointSchedule(p.checkpoint_interval, p.checkpoint_wall_interval, p.checkpoint_every_steps);
 }
 

@@ -25,7 +25,7 @@ RunState Simulation::run_state() const {
   return r;
 }
 
-void Simulation::restore(const CellGrid& grid) {
+std::vector<double> Simulation::restore(const CellGrid& grid) {
   // The state after the last step before the checkpoint: owned particles (same rank count:
   // the saved blocks in their saved order, with the saved partition, so that the run goes on
   // bitwise as it would have; otherwise a METIS partition of the saved particles), then the
@@ -60,9 +60,6 @@ void Simulation::restore(const CellGrid& grid) {
   dt_start_ = r.dt_start;
   ppe_iterations_ = r.ppe_iterations;
   last_out_step_ = r.last_output_step;
-  // The balancer's history applies to the saved partition only (same rank count); the
-  // Simulation constructor hands it to the LoadBalancer it builds after this.
-  if (c.own_block) restored_balance_ = r.balance;
   series_.resume(comm_, c.info.fields);  // fields.xmf from the outputs before the checkpoint
   // Bodies: the id -> body map from the case geometry (ids are stable), the state from the
   // checkpoint (inspect_checkpoint checked its size).
@@ -95,6 +92,9 @@ void Simulation::restore(const CellGrid& grid) {
                 c.own_block ? "same partition and particle order" : "repartitioned with METIS",
                 c.info.fields.size(), MPI_Wtime() - wall0);
   restart_note_ = line;
+  // The balancer's history applies to the saved partition only (same rank count); the
+  // Simulation constructor hands it to the LoadBalancer it builds after this.
+  return c.own_block ? r.balance : std::vector<double>();
 }
 
 bool Simulation::checkpoint_or_stop() {

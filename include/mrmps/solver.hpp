@@ -67,7 +67,8 @@ class Simulation {
  private:
   double next_dt();
   void initial_state(const CellGrid& grid);
-  void restore(const CellGrid& grid);
+  /// Returns the load balancer's history of the checkpoint (empty unless same rank count).
+  std::vector<double> restore(const CellGrid& grid);
   RunState run_state() const;
   bool checkpoint_or_stop();
   void initial_hydrostatic_pressure();
@@ -115,7 +116,6 @@ class Simulation {
   long long ppe_iterations_ = 0;
   CheckpointSchedule checkpoints_;
   std::string last_checkpoint_, restart_note_;
-  std::vector<double> restored_balance_;  ///< LoadBalancer::history() of the checkpoint (same rank count)
   bool interrupted_ = false;
   long first_step_ = 0;     ///< step this process started from (0, or the checkpoint's)
   double first_time_ = 0;   ///< simulated time this process started from
