@@ -157,15 +157,33 @@ void sort_row(std::vector<PetscInt>& j, std::vector<PetscScalar>& a, std::size_t
 
 }  // namespace
 
-void SplitCsr::clear(PetscInt row_begin, PetscInt row_end) {
+namespace {
+
+/// Empty `v`; when the last step's entries come within 5% of its capacity, reserve 1.25 times
+/// the larger of `upper_bound` and the last step's entries (the first steps compress the
+/// fluid, and the entries outgrow the first step's neighbours): the reserved pages are only touched as the
+/// rows fill, so a generous capacity costs address space, not memory. Growing by doubling
+/// while the rows filled made a second block each time the rows outgrew the first, and the
+/// peak RSS kept both: +2.8 MB at the second step on a 6k-particle rank (docs/performance.md).
+template <class T>
+void clear_keeping_room(std::vector<T>& v, std::size_t upper_bound) {
+  const std::size_t last = v.size();
+  v.clear();
+  const std::size_t want = std::max(upper_bound, last);
+  if (v.capacity() < last + last / 20 || v.capacity() == 0) v.reserve(want + want / 4);
+}
+
+}  // namespace
+
+void SplitCsr::clear(PetscInt row_begin, PetscInt row_end, std::size_t upper_bound) {
   begin_ = row_begin;
   end_ = row_end;
   di.assign(1, 0);
   oi.assign(1, 0);
-  dj.clear();
-  da.clear();
-  oj.clear();
-  oa.clear();
+  clear_keeping_room(dj, upper_bound);
+  clear_keeping_room(da, upper_bound);
+  clear_keeping_room(oj, upper_bound);
+  clear_keeping_room(oa, upper_bound);
 }
 
 void SplitCsr::end_row(PetscInt local_row, double diagonal, bool only_diagonal) {
@@ -213,8 +231,11 @@ void PressureSolver::assemble(const MpsModel& m, const PpeSettings& s, const Par
   // (measured: DIVERGED_INDEFINITE_PC at step 0).
   const bool sparse_pc = hypre_ && s.preconditioner_radius > 0 && s.preconditioner_radius < m.re_lap_factor;
   const PetscInt row_end = row_begin_ + n_local_;
-  a_rows_.clear(row_begin_, row_end);
-  p_rows_.clear(row_begin_, row_end);
+  // Entries of a row: at most its neighbours within re_lap (dummies and the free surface make none).
+  std::size_t entries_bound = 0;
+  for (PetscInt k = 0; k < n_local_; ++k) entries_bound += nl.count(row_particle_[k]);
+  a_rows_.clear(row_begin_, row_end, entries_bound);
+  p_rows_.clear(row_begin_, row_end, sparse_pc ? entries_bound : 0);
   const double n0 = m.at_re.n0;
   std::vector<double> rhs(n_local_);
   for (PetscInt k = 0; k < n_local_; ++k) {

@@ -46,8 +46,9 @@ inline bool is_solid(int32_t kind) { return kind != kFluid; }
 /// assembly on the 2D dam break). The arrays must stay unchanged until the matrix is destroyed.
 class SplitCsr {
  public:
-  /// Start over for global rows [row_begin, row_end) of this rank.
-  void clear(PetscInt row_begin, PetscInt row_end);
+  /// Start over for global rows [row_begin, row_end) of this rank, whose off-diagonal entries
+  /// number at most `upper_bound` (the capacity reserved when the arrays need more room).
+  void clear(PetscInt row_begin, PetscInt row_end, std::size_t upper_bound);
   /// An off-diagonal entry (global column `col`) of the current row.
   void add(PetscInt col, double value) {
     if (col >= begin_ && col < end_) {
