@@ -116,13 +116,7 @@ int main(int argc, char** argv) {
     }
     out_dir = p.out_dir;
     if (rank == 0) std::cout << "output directory: " << p.out_dir << std::endl;
-    mrmps::Simulation sim(PETSC_COMM_WORLD, p, std::cout);
-    const auto unused = sim.pressure_solver().check_options();
-    if (!unused.empty()) {
-      std::string msg = "unknown PETSc option(s), not used by any solver:";
-      for (const auto& u : unused) msg += " " + u;
-      throw mrmps::CaseError(msg + " (PETSc options of the pressure solver take the prefix -pressure_)");
-    }
+    mrmps::Simulation sim(PETSC_COMM_WORLD, p, std::cout);  // checks the PETSc options first
     if (rank == 0) mrmps::write_status(out_dir, "running");
     status = sim.run();
     if (rank == 0) mrmps::write_status(out_dir, status != 0 ? "failed" : sim.interrupted() ? "interrupted" : "finished");

@@ -10,6 +10,8 @@
 #include <limits>
 #include <sstream>
 
+#include <hdf5.h>
+
 #include "mrmps/geometry.hpp"
 
 namespace mrmps {
@@ -54,6 +56,11 @@ Simulation::Simulation(MPI_Comm comm, const CaseParams& p, std::ostream& log)
       probes_(p.probes), gauges_(p.gauges, p), bodies_(p.bodies, p.dim, p.body_force) {
   MPI_Comm_rank(comm_, &rank_);
   MPI_Comm_size(comm_, &nranks_);
+  check_petsc_options();
+  // Start-up ends here: MPI, PETSc, hypre (loaded by the options check) and HDF5 are
+  // initialised, no particle exists yet. The summary's memory per particle is the peak RSS
+  // above this (docs/performance.md, "Memory").
+  H5open();
   baseline_rss_kb_ = peak_rss_kb();
   surface_ = SurfaceRule{p.surface_pnd_low, p.surface_pnd_high, p.surface_alpha, p.surface_wall_pnd};
   ppe_settings_ = PpeSettings{p.gamma, p.clamp_negative, p.walls_unknown, p.divergence_relaxation,
@@ -74,6 +81,16 @@ Simulation::Simulation(MPI_Comm comm, const CaseParams& p, std::ostream& log)
                                              p.restart.empty() ? -1 : step_);
   if (!balance_history.empty()) balancer_->set_history(balance_history);  // bitwise restarts
   checkpoints_ = CheckpointSchedule(p.checkpoint_interval, p.checkpoint_wall_interval, p.checkpoint_every_steps);
+}
+
+void Simulation::check_petsc_options() {
+  // Before any work: an option no solver reads is bad input (issue 2), reported like
+  // PETSc's -options_left. The check is collective and gives the same list on every rank.
+  const auto unused = ppe_.check_options();
+  if (unused.empty()) return;
+  std::string msg = "unknown PETSc option(s), not used by any solver:";
+  for (const auto& u : unused) msg += " " + u;
+  throw CaseError(msg + " (PETSc options of the pressure solver take the prefix -pressure_)");
 }
 
 void Simulation::initial_state(const CellGrid& grid) {

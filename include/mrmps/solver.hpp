@@ -73,6 +73,7 @@ class Simulation {
   bool checkpoint_or_stop();
   void initial_hydrostatic_pressure();
   void extrapolate_wall_pressures();
+  void check_petsc_options();  ///< throws CaseError naming the PETSc options no solver reads
   void refresh_neighbors();
   void write_output();
   void progress(bool force);
