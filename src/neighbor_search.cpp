@@ -58,7 +58,7 @@ void build_neighbor_list(const Particles& P, const CellGrid& grid, double radius
   // Capacity for the entries expected (the last build's mean per particle; 48 at the first),
   // with 25% headroom: reserving exactly n * 48 reallocated the list whenever particles
   // migrated in, and every reallocation raised the peak RSS (+1 MB per step on a 7k-particle
-  // rank; docs/performance.md, "Memory").
+  // rank; docs/performance.md, "Session 7: memory").
   const std::size_t last_n = out.offset.empty() ? 0 : out.offset.size() - 1;
   const double per_particle = last_n > 0 ? static_cast<double>(out.index.size()) / last_n : 48.0;
   const auto expected = static_cast<std::size_t>(per_particle * static_cast<double>(n));

@@ -161,10 +161,11 @@ namespace {
 
 /// Empty `v`; when the last step's entries come within 5% of its capacity, reserve 1.25 times
 /// the larger of `upper_bound` and the last step's entries (the first steps compress the
-/// fluid, and the entries outgrow the first step's neighbours): the reserved pages are only touched as the
-/// rows fill, so a generous capacity costs address space, not memory. Growing by doubling
-/// while the rows filled made a second block each time the rows outgrew the first, and the
-/// peak RSS kept both: +2.8 MB at the second step on a 6k-particle rank (docs/performance.md).
+/// fluid, and the entries outgrow the first step's neighbours). Reserved pages are only
+/// touched as the rows fill, so a generous capacity costs address space, not memory. Growing
+/// by doubling while the rows filled made a second block each time the rows outgrew the
+/// first, and the peak RSS kept both: +2.9 MB at the second step on a 6k-particle rank
+/// (docs/performance.md, "Session 7: memory").
 template <class T>
 void clear_keeping_room(std::vector<T>& v, std::size_t upper_bound) {
   const std::size_t last = v.size();

@@ -59,7 +59,7 @@ Simulation::Simulation(MPI_Comm comm, const CaseParams& p, std::ostream& log)
   check_petsc_options();
   // Start-up ends here: MPI, PETSc, hypre (loaded by the options check) and HDF5 are
   // initialised, no particle exists yet. The summary's memory per particle is the peak RSS
-  // above this (docs/performance.md, "Memory").
+  // above this (docs/performance.md, "Session 7: memory").
   H5open();
   baseline_rss_kb_ = peak_rss_kb();
   surface_ = SurfaceRule{p.surface_pnd_low, p.surface_pnd_high, p.surface_alpha, p.surface_wall_pnd};
