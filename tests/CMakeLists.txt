@@ -17,7 +17,7 @@ set(MPIRUN_PRE ${MPIEXEC_PREFLAGS} --oversubscribe --bind-to none)
 
 add_executable(unit_tests test_main.cpp test_operators.cpp test_free_surface.cpp test_case_config.cpp
                test_collision.cpp test_multires.cpp test_momentum.cpp
-               test_series.cpp test_run_control.cpp test_balance.cpp)
+               test_series.cpp test_run_control.cpp test_balance.cpp test_neighbor_search.cpp)
 target_link_libraries(unit_tests PRIVATE mrmps_core GTest::gtest)
 target_compile_definitions(unit_tests PRIVATE MRMPS_CASES="${CMAKE_SOURCE_DIR}/cases")
 add_test(NAME unit_tests COMMAND unit_tests)
