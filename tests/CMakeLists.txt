@@ -69,6 +69,13 @@ mrmps_check(check_dambreak_2d_front run_dambreak_2d ${CMAKE_SOURCE_DIR}/scripts/
 # check stops there.
 mrmps_check(check_dambreak_2d_energy run_dambreak_2d ${CMAKE_SOURCE_DIR}/scripts/energy
             ${RUNS}/run_dambreak_2d --check-until 0.1 --tol 0.5)
+# Free-surface outline of the same run against the Koshizuka & Oka (1996) profiles at 0.1 s and
+# 0.2 s (scripts/dambreak_shape.py): mean distance of their outline points to ours within 5% of
+# the column height, the issue's 5% of the front test applied to the whole surface. Measured
+# 1.9% and 2.8% (docs/validation.md, "Free-surface shape"); the front wedge that runs ahead of
+# their blunt head at 0.2 s is most of the 2.8%.
+mrmps_check(check_dambreak_2d_shape run_dambreak_2d ${CMAKE_SOURCE_DIR}/scripts/dambreak_shape.py
+            ${RUNS}/run_dambreak_2d --validation ${MRMPS_VALIDATION_DIR} --times 0.1,0.2 --check 0.05)
 
 # Multi-resolution hydrostatic tank: fine bottom / coarse top, and the reverse.
 mrmps_run(run_hydrostatic_multires_2d 2 hydrostatic_multires_2d.yaml)
