@@ -537,6 +537,10 @@ CaseParams read_case(const std::string& file, const std::vector<std::string>& ov
   p.surface_pnd_high = c.get_double("free_surface.pnd_high", 0.97);
   p.surface_alpha = c.get_double("free_surface.alpha", 0.9);
   p.surface_wall_pnd = c.get_double("free_surface.wall_pnd", 0.97);
+  const std::string surface_p = c.get_string("free_surface.pressure", "zero");
+  if (surface_p != "zero" && surface_p != "hydrostatic")
+    c.fail("free_surface.pressure", "must be 'zero' or 'hydrostatic'");
+  p.surface_hydrostatic = surface_p == "hydrostatic";
 
   p.initial_hydrostatic = c.get_bool("initial.hydrostatic", true);
   p.t_end = c.require_double("time.end");

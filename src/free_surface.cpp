@@ -2,6 +2,8 @@
 /// Free-surface detection (Zhang & Wan 2012), Eqs 14-15.
 #include "mrmps/free_surface.hpp"
 
+#include <algorithm>
+
 namespace mrmps {
 
 Vec3 surface_vector(const MpsModel& m, const Particles& P, const NeighborList& nl, std::size_t i) {
@@ -10,6 +12,18 @@ Vec3 surface_vector(const MpsModel& m, const Particles& P, const NeighborList& n
     F -= q.r / q.dist * W * A;  // (r_i - r_j) / |r_i - r_j| W, Eq 14
   });
   return m.dim / m.at_re.n0 * F;
+}
+
+void set_surface_pressures(const MpsModel& m, Particles& P, const NeighborList& nl) {
+  const double g = m.gravity.norm();
+  const Vec3 up = g > 0 ? Vec3(-m.gravity / g) : Vec3::Zero();
+  for (std::size_t i = 0; i < P.n_owned; ++i) {
+    if (P.kind[i] != kFluid || !P.free_surface[i]) continue;
+    const Vec3 F = surface_vector(m, P, nl, i);
+    const double f = F.norm();
+    const double facing_up = f > 0 ? std::max(0.0, F.dot(up) / f) : 0.0;
+    P.pressure[i] = m.rho * g * 0.5 * P.size[i] * facing_up;
+  }
 }
 
 std::size_t detect_free_surface(const MpsModel& m, const SurfaceRule& rule, Particles& P,

@@ -255,8 +255,8 @@ void PressureSolver::assemble(const MpsModel& m, const PpeSettings& s, const Par
       if (P.ppe_row[j] >= 0) {
         a_rows_.add(P.ppe_row[j], -a);
         if (pj) p_rows_.add(P.ppe_row[j], -a);
-      } else if (is_solid(P.kind[j]) && !s.walls_unknown) {
-        dirichlet += a * P.pressure[j];  // known solid pressure; free surface adds 0
+      } else if (is_solid(P.kind[j]) ? !s.walls_unknown : s.surface_hydrostatic) {
+        dirichlet += a * P.pressure[j];  // known solid or surface pressure; else the surface adds 0
       }
     });
     // An isolated unknown with no PPE neighbour: P = 0.
@@ -289,7 +289,7 @@ PpeStats PressureSolver::solve(const PpeSettings& s, Particles& P, long step) {
   PpeStats st;
   st.rows = n_global_;
   for (std::size_t i = 0; i < P.n_owned; ++i)
-    if (P.ppe_row[i] < 0) P.pressure[i] = 0.0;
+    if (P.ppe_row[i] < 0 && !(s.surface_hydrostatic && P.kind[i] == kFluid && P.free_surface[i])) P.pressure[i] = 0.0;
   if (n_global_ == 0) {
     st.reason = KSP_CONVERGED_RTOL;
     return st;

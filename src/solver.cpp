@@ -64,7 +64,7 @@ Simulation::Simulation(MPI_Comm comm, const CaseParams& p, std::ostream& log)
   baseline_rss_kb_ = peak_rss_kb();
   surface_ = SurfaceRule{p.surface_pnd_low, p.surface_pnd_high, p.surface_alpha, p.surface_wall_pnd};
   ppe_settings_ = PpeSettings{p.gamma, p.clamp_negative, p.walls_unknown, p.divergence_relaxation,
-                              p.gamma_interface, p.preconditioner_radius};
+                              p.gamma_interface, p.preconditioner_radius, p.surface_hydrostatic};
   collision_ = CollisionSettings{p.collision, p.collision_distance, p.collision_restitution};
   wall_guard_ = WallGuard{p.wall_guard, p.dim, p.tank, p.obstacles, p.collision_restitution};
   l_min_ = p.finest();
@@ -225,6 +225,11 @@ void Simulation::advance() {
   refresh_neighbors();
   number_density(model_, P, nl_, P.number_density);
   detect_free_surface(model_, surface_, P, nl_);
+  if (ppe_settings_.surface_hydrostatic) {
+    set_surface_pressures(model_, P, nl_);  // Dirichlet values of the PPE rows next to the surface
+    ScopedPhase s(timers_, kHalo);
+    dom_->exchange(P.pressure);
+  }
 
   // 2. Prediction, Eqs 10-11: V* = V^k + dt (nu lap V^k + g), fluid only.
   laplacian_vector(model_, P, nl_, P.velocity, work3_);

@@ -229,6 +229,8 @@ mrmps_bad(unwritable_output "key 'output.dir': cannot create output directory"
           ${CMAKE_SOURCE_DIR}/cases/hydrostatic_2d.yaml output.dir=/proc/mrmps_not_writable)
 mrmps_bad(balance_initial "command line override: key 'balance.initial': must be 'metis' or 'slabs_skewed'"
           ${CMAKE_SOURCE_DIR}/cases/hydrostatic_2d.yaml balance.initial=slabs)
+mrmps_bad(surface_pressure "command line override: key 'free_surface.pressure': must be 'zero' or 'hydrostatic'"
+          ${CMAKE_SOURCE_DIR}/cases/hydrostatic_2d.yaml free_surface.pressure=half)
 mrmps_bad(unknown_petsc_option "unknown PETSc option.*-pressure_ksp_rtoll"
           ${CMAKE_SOURCE_DIR}/cases/hydrostatic_2d.yaml output.dir=${RUNS}/bad_petsc -pressure_ksp_rtoll 1e-3)
 mrmps_bad(body_density_and_mass "key 'bodies.0': give exactly one of 'density' and 'mass'"

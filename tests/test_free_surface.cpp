@@ -5,6 +5,9 @@
 #include "lattice.hpp"
 #include "mrmps/free_surface.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 using namespace mrmps;
 
 namespace {
@@ -46,4 +49,34 @@ TEST(FreeSurface, FlatSurfaceParticleHasF0) {
   build_neighbor_list(P, test::grid_for(2, n, l0, m.re_lap(l0)), m.re_lap_factor, nl);
   const std::size_t top_middle = (n - 1) * n + n / 2;
   EXPECT_NEAR(surface_vector(m, P, nl, top_middle).norm(), m.at_re.surface_F0, 1e-12);
+}
+
+TEST(FreeSurface, HydrostaticSurfacePressureFollowsTheFaceDirection) {
+  // free_surface.pressure: hydrostatic. On a lattice block under gravity -y, a particle of
+  // the top face gets rho |g| L / 2 (its F of Eq 14 points up by symmetry), one of a side or
+  // the bottom face 0, the top corners rho |g| L / 2 cos 45 deg; interior particles keep theirs.
+  const double l0 = 0.01;
+  const int n = 16;
+  CaseParams c;
+  c.dim = 2;
+  c.re_factor = 2.1;
+  c.re_lap_factor = 4.0;
+  c.gravity = Vec3(0, -9.81, 0);
+  const MpsModel m = MpsModel::from_case(c);
+  Particles P = test::lattice(2, n, l0);
+  NeighborList nl;
+  build_neighbor_list(P, test::grid_for(2, n, l0, m.re_lap(l0)), m.re_lap_factor, nl);
+  number_density(m, P, nl, P.number_density);
+  detect_free_surface(m, SurfaceRule{}, P, nl);
+  std::fill(P.pressure.begin(), P.pressure.end(), 123.0);
+  set_surface_pressures(m, P, nl);
+  const double half_layer = 1000.0 * 9.81 * l0 / 2;
+  const auto at = [&](int i, int j) { return P.pressure[j * n + i]; };
+  EXPECT_NEAR(at(n / 2, n - 1), half_layer, 1e-12 * half_layer);           // top face
+  EXPECT_NEAR(at(0, n - 1), half_layer / std::sqrt(2.0), 1e-12 * half_layer);  // top corners
+  EXPECT_NEAR(at(n - 1, n - 1), half_layer / std::sqrt(2.0), 1e-12 * half_layer);
+  EXPECT_NEAR(at(0, n / 2), 0.0, 1e-12 * half_layer);  // side faces (F up to round-off horizontal)
+  EXPECT_NEAR(at(n - 1, n / 2), 0.0, 1e-12 * half_layer);
+  EXPECT_EQ(at(n / 2, 0), 0.0);  // bottom face: F points down
+  EXPECT_EQ(at(n / 2, n / 2), 123.0);  // interior: not a surface particle
 }

@@ -153,6 +153,7 @@ struct CaseParams {
   double surface_pnd_high = 0.97;  ///< free_surface.pnd_high (n >= high n0: interior)
   double surface_alpha = 0.9;      ///< free_surface.alpha (|F| > alpha |F|0)
   double surface_wall_pnd = 0.97;  ///< free_surface.wall_pnd (walls: n < wall_pnd n0)
+  bool surface_hydrostatic = false;///< free_surface.pressure: "zero" (Dirichlet P = 0) or "hydrostatic" (half layer)
   bool initial_hydrostatic = true; ///< initial.hydrostatic: fluid boxes start at rho g depth
   double t_end = 0;                ///< time.end
   double dt_fixed = 0;             ///< time.dt (0: adaptive)

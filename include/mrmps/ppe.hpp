@@ -21,6 +21,7 @@ struct PpeSettings {
   double divergence_relaxation = 0.5;  ///< factor on the velocity-divergence term of Eq 9
   double gamma_interface = 0.001;  ///< gamma of particles with a neighbour of another size
   double preconditioner_radius = 0;  ///< build the preconditioner on pairs within this factor of l0 (0: all)
+  bool surface_hydrostatic = false;  ///< free-surface fluid keeps the pressure set_surface_pressures gave it (else 0)
 };
 
 /// Result of one pressure solve.
