@@ -532,6 +532,10 @@ CaseParams read_case(const std::string& file, const std::vector<std::string>& ov
                     : grad == "min"     ? GradientForm::kMin
                                         : GradientForm::kDifference;
   p.gradient_correction = c.get_bool("ppe.gradient_correction", false);
+  const std::string reference = c.get_string("ppe.gradient_reference", "pressure");
+  if (reference != "pressure" && reference != "hydrostatic")
+    c.fail("ppe.gradient_reference", "must be 'pressure' or 'hydrostatic'");
+  p.gradient_hydrostatic_reference = reference == "hydrostatic";
 
   p.surface_pnd_low = c.get_double("free_surface.pnd_low", 0.80);
   p.surface_pnd_high = c.get_double("free_surface.pnd_high", 0.97);

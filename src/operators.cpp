@@ -17,6 +17,7 @@ MpsModel MpsModel::from_case(const CaseParams& p) {
   m.re_lap_factor = p.re_lap_factor;
   m.gradient_form = p.gradient_form;
   m.gradient_correction = p.gradient_correction;
+  m.hydrostatic_reference = p.gradient_hydrostatic_reference;
   m.at_re = lattice_constants(p.dim, p.re_factor);
   m.at_lap = lattice_constants(p.dim, p.re_lap_factor);
   return m;
@@ -75,11 +76,28 @@ void divergence(const MpsModel& m, const Particles& P, const NeighborList& nl,
 }
 
 void pressure_gradient(const MpsModel& m, const Particles& P, const NeighborList& nl,
-                       const std::vector<double>& p, std::vector<Vec3>& out, BodyReaction* bodies) {
+                       const std::vector<double>& p_full, std::vector<Vec3>& out, BodyReaction* bodies) {
   out.resize(P.size_all());
   const double c = m.dim / m.at_re.n0;
   std::vector<Vec3> sb(bodies ? bodies->reaction->size() : 0);  // body terms of particle i
+  // ppe.gradient_reference: hydrostatic. The pair terms act on P_d = P - rho g.r, and
+  // grad P = grad P_d + rho g. The hydrostatic part is then exact on any arrangement, and the
+  // repulsion of the min form, (P_i - P^_i) sum r W / r^2, sees only the dynamic pressure
+  // instead of the rho g re that gravity puts between neighbours (docs/numerics.md,
+  // "Hydrostatic reference"). Free-surface particles (their P = 0 is not P_d's level) and
+  // fluid next to a body (whose reaction, Eq 22, needs the whole pressure) keep P.
+  std::vector<double> p_dyn;
+  if (m.hydrostatic_reference) {
+    p_dyn.resize(p_full.size());
+    for (std::size_t j = 0; j < p_full.size(); ++j) p_dyn[j] = p_full[j] - m.rho * m.gravity.dot(P.position[j]);
+  }
   for (std::size_t i = 0; i < P.n_owned; ++i) {
+    bool dynamic = m.hydrostatic_reference && !P.free_surface[i];
+    if (dynamic && bodies)
+      for_each_neighbor(m, P, nl, i, m.re_factor, [&](int32_t j, const Pair&, double, double) {
+        dynamic = dynamic && (*bodies->body_of)[j] < 0;
+      });
+    const std::vector<double>& p = dynamic ? p_dyn : p_full;
     double p_hat = p[i];  // P^_i: the smallest pressure around i (Koshizuka et al. 1998)
     if (m.gradient_form == GradientForm::kMin)
       for_each_neighbor(m, P, nl, i, m.re_factor,
@@ -111,6 +129,7 @@ void pressure_gradient(const MpsModel& m, const Particles& P, const NeighborList
       s = C * s;
     }
     out[i] = c * s;  // Eq 18 (Eq 5 when A = 1)
+    if (dynamic) out[i] += m.rho * m.gravity;  // grad P = grad P_d + rho g
     if (touches) {
       const double volume = m.mass(P.size[i]) / m.rho;  // m_i / rho
       for (std::size_t b = 0; b < sb.size(); ++b) (*bodies->reaction)[b] += volume * c * (C * sb[b]);

@@ -52,6 +52,13 @@ endfunction()
 mrmps_run(run_hydrostatic_2d 2 hydrostatic_2d.yaml)
 mrmps_check(check_hydrostatic_2d run_hydrostatic_2d ${CMAKE_CURRENT_SOURCE_DIR}/check_hydrostatic.py
             ${RUNS}/run_hydrostatic_2d --depth 0.3 --time 1.0)
+# The same tank with the corrected gradient at re = 2.4 l0 on the dynamic pressure
+# (ppe.gradient_reference: hydrostatic; docs/numerics.md, "Hydrostatic reference"): the same
+# targets, which it meets (session 7: bottom -0.95%, largest speed 0.0161 m/s against 0.0172).
+mrmps_run(run_hydrostatic_2d_reference 2 hydrostatic_2d.yaml ppe.gradient_correction=true kernel.re=2.4
+          ppe.gradient_reference=hydrostatic)
+mrmps_check(check_hydrostatic_2d_reference run_hydrostatic_2d_reference ${CMAKE_CURRENT_SOURCE_DIR}/check_hydrostatic.py
+            ${RUNS}/run_hydrostatic_2d_reference --depth 0.3 --time 1.0)
 mrmps_run(run_hydrostatic_3d 2 hydrostatic_3d.yaml)
 mrmps_check(check_hydrostatic_3d run_hydrostatic_3d ${CMAKE_CURRENT_SOURCE_DIR}/check_hydrostatic.py
             ${RUNS}/run_hydrostatic_3d --depth 0.1 --time 1.0)
@@ -229,6 +236,8 @@ mrmps_bad(unwritable_output "key 'output.dir': cannot create output directory"
           ${CMAKE_SOURCE_DIR}/cases/hydrostatic_2d.yaml output.dir=/proc/mrmps_not_writable)
 mrmps_bad(balance_initial "command line override: key 'balance.initial': must be 'metis' or 'slabs_skewed'"
           ${CMAKE_SOURCE_DIR}/cases/hydrostatic_2d.yaml balance.initial=slabs)
+mrmps_bad(gradient_reference "command line override: key 'ppe.gradient_reference': must be 'pressure' or 'hydrostatic'"
+          ${CMAKE_SOURCE_DIR}/cases/hydrostatic_2d.yaml ppe.gradient_reference=dynamic)
 mrmps_bad(surface_pressure "command line override: key 'free_surface.pressure': must be 'zero' or 'hydrostatic'"
           ${CMAKE_SOURCE_DIR}/cases/hydrostatic_2d.yaml free_surface.pressure=half)
 mrmps_bad(unknown_petsc_option "unknown PETSc option.*-pressure_ksp_rtoll"

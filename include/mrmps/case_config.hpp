@@ -149,6 +149,7 @@ struct CaseParams {
   bool walls_unknown = true;       ///< ppe.walls: "unknowns" (first layer in the PPE) or "extrapolated"
   GradientForm gradient_form = GradientForm::kMin;  ///< ppe.gradient: symmetric | min | difference
   bool gradient_correction = false;///< ppe.gradient_correction: corrective matrix on the gradient
+  bool gradient_hydrostatic_reference = false;  ///< ppe.gradient_reference: "pressure" or "hydrostatic"
   double surface_pnd_low = 0.80;   ///< free_surface.pnd_low (n < low n0: surface)
   double surface_pnd_high = 0.97;  ///< free_surface.pnd_high (n >= high n0: interior)
   double surface_alpha = 0.9;      ///< free_surface.alpha (|F| > alpha |F|0)

@@ -21,6 +21,7 @@ struct MpsModel {
   double re_factor = 2.1, re_lap_factor = 4.0;
   GradientForm gradient_form = GradientForm::kMin;  ///< pair pressure of pressure_gradient
   bool gradient_correction = false;  ///< multiply the gradient by [D/n0 sum r r^T W / r^2]^-1
+  bool hydrostatic_reference = false;  ///< ppe.gradient_reference: hydrostatic (pressure_gradient)
   LatticeConstants at_re;   ///< n0, |F|0 for PND, gradient, divergence, surface
   LatticeConstants at_lap;  ///< n0 and lambda0/l0^2 for the Laplacian
 
@@ -93,7 +94,9 @@ struct BodyReaction {
 };
 
 /// Conservative pressure gradient of Eq 18 (Eq 5 for equal sizes) for every owned particle;
-/// with `bodies`, also the body reactions (see BodyReaction).
+/// with `bodies`, also the body reactions (see BodyReaction). With m.hydrostatic_reference
+/// (ppe.gradient_reference: hydrostatic) the pair terms of interior fluid without a body
+/// neighbour act on P - rho g.r and rho g is added back (needs P.free_surface of the owned).
 void pressure_gradient(const MpsModel& m, const Particles& P, const NeighborList& nl,
                        const std::vector<double>& p, std::vector<Vec3>& out, BodyReaction* bodies = nullptr);
 
