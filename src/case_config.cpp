@@ -263,6 +263,17 @@ std::string Config::resolved_yaml() const {
 
 namespace {
 
+/// The value of a key that must be one of `choices` (in the order the error lists them).
+std::string get_choice(Config& c, const std::string& key, const std::string& def,
+                       const std::vector<std::string>& choices) {
+  const std::string v = c.get_string(key, def);
+  if (std::find(choices.begin(), choices.end(), v) != choices.end()) return v;
+  std::string msg = "must be ";
+  for (std::size_t k = 0; k < choices.size(); ++k)
+    msg += (k == 0 ? "" : k + 1 == choices.size() ? " or " : ", ") + ("'" + choices[k] + "'");
+  c.fail(key, msg);
+}
+
 Box read_box(Config& c, const std::string& path, int dim) {
   Box b;
   b.min = c.require_vec(path + ".min", dim);
@@ -382,9 +393,7 @@ double body_volume(const BodySpec& b, int dim) {
 }
 
 void read_bodies(Config& c, CaseParams& p) {
-  const std::string method = c.get_string("body_force.method", "surface");
-  if (method != "surface" && method != "reaction" && method != "reaction_symmetric")
-    c.fail("body_force.method", "must be 'surface', 'reaction' or 'reaction_symmetric'");
+  const std::string method = get_choice(c, "body_force.method", "surface", {"surface", "reaction", "reaction_symmetric"});
   p.body_force = method == "surface"    ? BodyForceMethod::kSurface
                  : method == "reaction" ? BodyForceMethod::kReaction
                                         : BodyForceMethod::kReactionSymmetric;
@@ -438,8 +447,7 @@ void read_bodies(Config& c, CaseParams& p) {
       b.density = b.mass / body_volume(b, p.dim);
     }
     b.velocity = c.get_double(path + ".velocity", 0.0);
-    const std::string motion = c.get_string(path + ".motion", "vertical");
-    if (motion != "fixed" && motion != "vertical") c.fail(path + ".motion", "must be 'fixed' or 'vertical'");
+    const std::string motion = get_choice(c, path + ".motion", "vertical", {"fixed", "vertical"});
     b.motion = motion == "fixed" ? BodyMotion::kFixed : BodyMotion::kVertical;
     if (b.motion == BodyMotion::kFixed && b.velocity != 0)
       c.fail(path + ".velocity", "a fixed body has velocity 0");
@@ -522,29 +530,21 @@ CaseParams read_case(const std::string& file, const std::vector<std::string>& ov
   p.wall_guard = c.get_bool("collision.wall_guard", true);
   if (p.collision_distance <= 0 || p.collision_distance >= 1) c.fail("collision.distance", "must lie in (0, 1)");
   if (p.collision_restitution < 0 || p.collision_restitution > 1) c.fail("collision.restitution", "must lie in [0, 1]");
-  const std::string walls = c.get_string("ppe.walls", "unknowns");
-  if (walls != "extrapolated" && walls != "unknowns") c.fail("ppe.walls", "must be 'extrapolated' or 'unknowns'");
+  const std::string walls = get_choice(c, "ppe.walls", "unknowns", {"extrapolated", "unknowns"});
   p.walls_unknown = walls == "unknowns";
-  const std::string grad = c.get_string("ppe.gradient", "min");
-  if (grad != "symmetric" && grad != "min" && grad != "difference")
-    c.fail("ppe.gradient", "must be 'symmetric', 'min' or 'difference'");
+  const std::string grad = get_choice(c, "ppe.gradient", "min", {"symmetric", "min", "difference"});
   p.gradient_form = grad == "symmetric" ? GradientForm::kSymmetric
                     : grad == "min"     ? GradientForm::kMin
                                         : GradientForm::kDifference;
   p.gradient_correction = c.get_bool("ppe.gradient_correction", false);
-  const std::string reference = c.get_string("ppe.gradient_reference", "pressure");
-  if (reference != "pressure" && reference != "hydrostatic")
-    c.fail("ppe.gradient_reference", "must be 'pressure' or 'hydrostatic'");
-  p.gradient_hydrostatic_reference = reference == "hydrostatic";
+  p.gradient_hydrostatic_reference =
+      get_choice(c, "ppe.gradient_reference", "pressure", {"pressure", "hydrostatic"}) == "hydrostatic";
 
   p.surface_pnd_low = c.get_double("free_surface.pnd_low", 0.80);
   p.surface_pnd_high = c.get_double("free_surface.pnd_high", 0.97);
   p.surface_alpha = c.get_double("free_surface.alpha", 0.9);
   p.surface_wall_pnd = c.get_double("free_surface.wall_pnd", 0.97);
-  const std::string surface_p = c.get_string("free_surface.pressure", "zero");
-  if (surface_p != "zero" && surface_p != "hydrostatic")
-    c.fail("free_surface.pressure", "must be 'zero' or 'hydrostatic'");
-  p.surface_hydrostatic = surface_p == "hydrostatic";
+  p.surface_hydrostatic = get_choice(c, "free_surface.pressure", "zero", {"zero", "hydrostatic"}) == "hydrostatic";
 
   p.initial_hydrostatic = c.get_bool("initial.hydrostatic", true);
   p.t_end = c.require_double("time.end");
@@ -583,9 +583,7 @@ CaseParams read_case(const std::string& file, const std::vector<std::string>& ov
   if (!(p.balance_threshold >= 1)) c.fail("balance.threshold", "must be at least 1 (max / mean work over ranks)");
   p.balance_check_every = c.get_int("balance.check_every", 1);
   if (p.balance_check_every < 0) c.fail("balance.check_every", "must not be negative (0: never rebalance)");
-  const std::string initial = c.get_string("balance.initial", "metis");
-  if (initial != "metis" && initial != "slabs_skewed") c.fail("balance.initial", "must be 'metis' or 'slabs_skewed'");
-  p.balance_skewed = initial == "slabs_skewed";
+  p.balance_skewed = get_choice(c, "balance.initial", "metis", {"metis", "slabs_skewed"}) == "slabs_skewed";
 
   p.petsc = c.get_map("petsc");
   c.check_unknown();
