@@ -228,8 +228,8 @@ void Domain::migrate(Particles& P, long step) {
   std::string error;
   for (std::size_t i = 0; i < P.n_owned && error.empty(); ++i) {
     const long c = grid_.cell_of(P.position[i]);
-    std::ostringstream s;
     if (c < 0) {
+      std::ostringstream s;  // only here: one per particle and step cost 1% of the run
       s << "step " << step << ": particle id " << P.id[i] << " (kind " << P.kind[i] << ") left the domain at ("
         << P.position[i].transpose() << ")";
       error = s.str();
@@ -239,6 +239,7 @@ void Domain::migrate(Particles& P, long step) {
     if (o == rank_) continue;
     const auto it = std::lower_bound(neighbor_ranks_.begin(), neighbor_ranks_.end(), o);
     if (it == neighbor_ranks_.end() || *it != o) {
+      std::ostringstream s;
       s << "step " << step << ": particle id " << P.id[i] << " moved more than one cell in a step (to rank "
         << o << "); the time step is too large";
       error = s.str();
