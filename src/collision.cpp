@@ -12,7 +12,8 @@ std::size_t apply_collisions(const MpsModel& m, const CollisionSettings& c, Part
     if (P.kind[i] != kFluid) continue;
     const double mi = m.mass(P.size[i]);
     Vec3 dv = Vec3::Zero(), dv_solid = Vec3::Zero();
-    for (const int32_t* it = nl.begin(i); it != nl.end(i); ++it) {
+    // limit = distance_ratio (L_i + L_j)/2 is within the pair radius of factor distance_ratio.
+    for (const int32_t *it = nl.begin(i, c.distance_ratio), *end = nl.end(i, c.distance_ratio); it != end; ++it) {
       const int32_t j = *it;
       const double limit = c.distance_ratio * 0.5 * (P.size[i] + P.size[j]);
       const Vec3 r = P.position[j] - P.position[i];

@@ -25,7 +25,7 @@ int level_of(std::vector<double>& levels, double L) {
 }  // namespace
 
 void build_neighbor_list(const Particles& P, const CellGrid& grid, double radius_factor,
-                         NeighborList& out) {
+                         NeighborList& out, double near_factor) {
   const std::size_t n_all = P.size_all(), n = P.n_owned;
   const long nc = grid.count();
   // Level and cell of every particle (owned and ghost).
@@ -66,15 +66,35 @@ void build_neighbor_list(const Particles& P, const CellGrid& grid, double radius
   out.index.clear();
   if (out.index.capacity() < expected) out.index.reserve(expected + expected / 4);
   out.visited = 0;
-  std::vector<int32_t> found;
+  out.near_factor = std::min(near_factor, radius_factor);
+  const bool with_near = out.near_factor > 0;
+  if (with_near) {
+    const double near_per = last_n > 0 && !out.near_index.empty()
+                                ? static_cast<double>(out.near_index.size()) / last_n
+                                : 24.0;
+    const auto near_expected = static_cast<std::size_t>(near_per * static_cast<double>(n));
+    out.near_offset.assign(n + 1, 0);
+    out.near_index.clear();
+    if (out.near_index.capacity() < near_expected) out.near_index.reserve(near_expected + near_expected / 4);
+  } else {
+    out.near_offset.clear();
+    out.near_index.clear();
+  }
+  std::vector<int32_t> found, found_near;
+  std::size_t visited = 0;
   const int dz = grid.dim == 3 ? 1 : 0;
   for (std::size_t i = 0; i < n; ++i) {
     found.clear();
+    found_near.clear();
+    const Vec3 xi = P.position[i];  // local copies: push_back may alias, as far as the compiler knows
     const double re_i = radius_factor * P.size[i];
     const auto ci = grid.coords(cell[i]);
     for (long b = 0; b < nlev; ++b) {
       const long R = reach[level[i] * nlev + b];
       const double re = pair_radius(re_i, radius_factor * levels[b]);
+      // The same expression as for_each_neighbor's cut at near_factor, so the near list holds
+      // exactly the pairs that pass it.
+      const double rn = pair_radius(out.near_factor * P.size[i], out.near_factor * levels[b]);
       std::array<long, 3> lo, hi;
       for (int d = 0; d < 3; ++d) {
         const long r = d < 2 || dz ? R : 0;
@@ -86,19 +106,30 @@ void build_neighbor_list(const Particles& P, const CellGrid& grid, double radius
           const long row = b * nc + grid.index({lo[0], y, z});
           for (std::size_t k = start[row]; k < start[row + hi[0] - lo[0] + 1]; ++k) {
             const int32_t j = bucket[k];
-            ++out.visited;
+            ++visited;
             if (static_cast<std::size_t>(j) == i) continue;
-            if ((P.position[j] - P.position[i]).squaredNorm() < re * re) found.push_back(j);
+            const double d2 = (P.position[j] - xi).squaredNorm();
+            if (d2 >= re * re) continue;
+            found.push_back(j);
+            if (with_near && d2 < rn * rn) found_near.push_back(j);
           }
         }
     }
     // By local index: owned particles are sorted by cell, so the PPE rows of the owned
     // neighbours come in increasing order (the assembly then has no row to sort), and the
     // order, hence every sum over neighbours, is a function of the rank's particle order.
-    std::sort(found.begin(), found.end());
+    // Often sorted already: owned particles are sorted by cell and the cells are scanned in
+    // index order (1 rank, one level).
+    if (!std::is_sorted(found.begin(), found.end())) std::sort(found.begin(), found.end());
     out.index.insert(out.index.end(), found.begin(), found.end());
     out.offset[i + 1] = out.index.size();
+    if (with_near) {
+      if (!std::is_sorted(found_near.begin(), found_near.end())) std::sort(found_near.begin(), found_near.end());
+      out.near_index.insert(out.near_index.end(), found_near.begin(), found_near.end());
+      out.near_offset[i + 1] = out.near_index.size();
+    }
   }
+  out.visited = visited;
 }
 
 }  // namespace mrmps

@@ -184,7 +184,7 @@ long long Simulation::global_count() const {
 
 void Simulation::refresh_neighbors() {
   ScopedPhase s(timers_, kNeighborSearch);
-  build_neighbor_list(P_, search_grid_, model_.re_lap_factor, nl_);
+  build_neighbor_list(P_, search_grid_, model_.re_lap_factor, nl_, model_.re_factor);
 }
 
 double Simulation::next_dt() {

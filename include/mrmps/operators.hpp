@@ -44,11 +44,12 @@ template <class F>
 inline void for_each_neighbor(const MpsModel& m, const Particles& P, const NeighborList& nl,
                               std::size_t i, double k, F f) {
   const double Li = P.size[i], mi = m.mass(Li);
-  for (const int32_t* it = nl.begin(i); it != nl.end(i); ++it) {
+  const Vec3 xi = P.position[i];  // a local copy: f may write memory the compiler cannot rule out
+  for (const int32_t *it = nl.begin(i, k), *end = nl.end(i, k); it != end; ++it) {  // near list within re
     const int32_t j = *it;
     const double Lj = P.size[j];
     const double re = pair_radius(k * Li, k * Lj);  // Eqs 16-17
-    const Vec3 r = P.position[j] - P.position[i];
+    const Vec3 r = P.position[j] - xi;
     const double d2 = r.squaredNorm();
     if (d2 >= re * re) continue;
     const double dist = std::sqrt(d2);
