@@ -50,7 +50,7 @@ void collective_error(MPI_Comm comm, const std::string& local_error) {
   throw RunError(msg);
 }
 
-Domain::Domain(MPI_Comm comm, const CellGrid& grid) : comm_(comm), grid_(grid) {
+Domain::Domain(MPI_Comm comm, const CellGrid& grid) : comm_(comm), grid_(grid), order_grid_(grid) {
   MPI_Comm_rank(comm_, &rank_);
   MPI_Comm_size(comm_, &size_);
   cell_owner_.assign(grid_.count(), 0);
@@ -296,11 +296,11 @@ void Domain::redistribute(Particles& P) {
 
 void Domain::sort_by_cell(Particles& P) const {
   const std::size_t n = P.n_owned;
-  const long nc = grid_.count();
+  const long nc = order_grid_.count();
   std::vector<long> cell(n);
   std::vector<std::size_t> start(nc + 1, 0);
   for (std::size_t i = 0; i < n; ++i) {
-    cell[i] = grid_.cell_of(P.position[i]);
+    cell[i] = order_grid_.cell_of(P.position[i]);
     ++start[cell[i] + 1];
   }
   for (long c = 0; c < nc; ++c) start[c + 1] += start[c];

@@ -106,6 +106,7 @@ void Simulation::initial_state(const CellGrid& grid) {
     return is_body(kind);
   });
   dom_ = std::make_unique<Domain>(comm_, grid);
+  dom_->set_order_grid(search_grid_);
   dom_->set_halo_radius_factor(model_.re_lap_factor);  // ghosts within a pair radius only
   if (p.balance_skewed) dom_->set_cell_owners(skewed_slab_owners(grid, work, nranks_));
   else dom_->partition(work, &rows);

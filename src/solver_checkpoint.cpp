@@ -33,6 +33,7 @@ std::vector<double> Simulation::restore(const CellGrid& grid) {
   const double wall0 = MPI_Wtime();
   CheckpointData c = read_checkpoint(comm_, p_.restart);
   dom_ = std::make_unique<Domain>(comm_, grid);
+  dom_->set_order_grid(search_grid_);
   dom_->set_halo_radius_factor(model_.re_lap_factor);  // as in Simulation::initial_state
   if (c.own_block) {
     dom_->set_cell_owners(std::move(c.cell_owners));

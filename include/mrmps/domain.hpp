@@ -67,8 +67,14 @@ class Domain {
   /// Send every owned particle to the owner of its cell, whichever rank that is (all-to-all,
   /// for a new partition: set_cell_owners); drops ghosts. Collective.
   void redistribute(Particles& P);
-  /// Order owned particles by cell (counting sort): memory locality for every loop.
+  /// Order owned particles by cell of the order grid (counting sort): memory locality for
+  /// every loop.
   void sort_by_cell(Particles& P) const;
+  /// The grid sort_by_cell orders by (default: the partition's grid). The solver gives the
+  /// neighbour search's grid, whose cells are the finest pair radius: the search then finds
+  /// candidates in index order, and fine particles of one search cell sit together (with
+  /// several sizes the partition's cells are the coarsest pair radius).
+  void set_order_grid(const CellGrid& g) { order_grid_ = g; }
   /// Create ghosts: copies of owned particles in cells next to other ranks' cells.
   void build_halo(Particles& P);
 
@@ -105,6 +111,7 @@ class Domain {
   MPI_Comm comm_;
   int rank_ = 0, size_ = 1;
   CellGrid grid_;
+  CellGrid order_grid_;  ///< set_order_grid
   std::vector<int> cell_owner_;
   std::vector<int> neighbor_ranks_;                 ///< sorted
   std::vector<std::vector<int>> cell_send_slots_;  ///< per cell: indices into neighbor_ranks_
