@@ -494,6 +494,14 @@ CaseParams read_case(const std::string& file, const std::vector<std::string>& ov
   p.tank = read_box(c, "geometry.tank", D);
   p.wall_layers = c.get_int("geometry.tank.layers", 3);
   if (p.wall_layers < 1) c.fail("geometry.tank.layers", "must be at least 1");
+  // geometry.periodic: horizontal axes whose two tank faces are one (no walls there): a slice
+  // of a wide tank without side walls (docs/numerics.md, "Periodic axes").
+  for (std::size_t k = 0, np = c.count("geometry.periodic"); k < np; ++k) {
+    const std::string key = "geometry.periodic." + std::to_string(k);
+    const std::string axis =
+        D == 3 ? get_choice(c, key, "", {"x", "y"}) : get_choice(c, key, "", {"x"});
+    p.periodic[axis == "x" ? 0 : 1] = true;
+  }
   const std::size_t nf = c.count("geometry.fluid");
   if (nf == 0) c.fail("geometry.fluid", "missing required key: a list of fluid boxes {min, max}");
   for (std::size_t i = 0; i < nf; ++i) {
@@ -510,6 +518,18 @@ CaseParams read_case(const std::string& file, const std::vector<std::string>& ov
   for (std::size_t i = 0; i < no; ++i)
     p.obstacles.push_back(read_box(c, "geometry.obstacles." + std::to_string(i), D));
   read_zones(c, p);
+  for (int d = 0; d < D; ++d) {
+    if (!p.periodic[d]) continue;
+    if (d == p.vertical()) c.fail("geometry.periodic", "the vertical axis cannot be periodic");
+    const double period = p.tank.max[d] - p.tank.min[d], radius = p.re_lap_factor * p.coarsest();
+    if (period < radius)
+      c.fail("geometry.periodic", "the tank is " + num(period) + " long along axis " + std::to_string(d) +
+                                      ", shorter than the largest pair radius kernel.re_lap x coarsest spacing = " +
+                                      num(radius));
+    for (const auto& b : p.obstacles)
+      if (b.min[d] <= p.tank.min[d] || b.max[d] >= p.tank.max[d])
+        c.fail("geometry.obstacles", "an obstacle touches a periodic face of the tank (axis " + std::to_string(d) + ")");
+  }
 
   p.gamma = c.get_double("ppe.gamma", 0.01);
   if (p.gamma < 0 || p.gamma > 1) c.fail("ppe.gamma", "must lie in [0, 1]");
@@ -584,6 +604,8 @@ CaseParams read_case(const std::string& file, const std::vector<std::string>& ov
   p.balance_check_every = c.get_int("balance.check_every", 1);
   if (p.balance_check_every < 0) c.fail("balance.check_every", "must not be negative (0: never rebalance)");
   p.balance_skewed = get_choice(c, "balance.initial", "metis", {"metis", "slabs_skewed"}) == "slabs_skewed";
+  if (p.balance_skewed && (p.periodic[0] || p.periodic[1]))
+    c.fail("balance.initial", "'slabs_skewed' cannot be combined with geometry.periodic");
 
   p.petsc = c.get_map("petsc");
   c.check_unknown();

@@ -63,6 +63,7 @@ std::size_t apply_wall_guard(const WallGuard& g, Particles& P) {
     bool moved = false;
     Vec3& x = P.position[i];
     for (int d = 0; d < g.dim; ++d) {
+      if (g.periodic[d]) continue;
       if (x[d] < g.tank.min[d]) mirror(P, i, d, g.tank.min[d], +1, g.restitution), moved = true;
       if (d != v && x[d] > g.tank.max[d]) mirror(P, i, d, g.tank.max[d], -1, g.restitution), moved = true;
     }

@@ -63,29 +63,42 @@ std::vector<int> Domain::metis_parts(const std::vector<long>& work, const std::v
   std::vector<int> part(nc, 0);
   if (size_ == 1) return part;
   if (rank_ == 0) {
-    // Cell graph in CSR form, face neighbours only.
+    // Graph vertices: the cells, or with periodic axes the columns along them (set_periodic),
+    // weights summed over each column's cells; edges: face neighbours along the other axes.
+    std::vector<long> vertex(nc, -1), cells;  // cell -> vertex; vertex -> its cell (a column's first)
+    for (long c = 0; c < nc; ++c)
+      if (column_of(c) == c) {
+        vertex[c] = static_cast<long>(cells.size());
+        cells.push_back(c);
+      }
+    for (long c = 0; c < nc; ++c) vertex[c] = vertex[column_of(c)];
+    const long nv = static_cast<long>(cells.size());
     const idx_t nw = rows ? 2 : 1;
-    std::vector<idx_t> xadj(nc + 1, 0), adjncy, vwgt(nc * nw);
-    adjncy.reserve(nc * 2 * grid_.dim);
-    for (long c = 0; c < nc; ++c) {
-      const auto a = grid_.coords(c);
-      for (int d = 0; d < grid_.dim; ++d)
+    std::vector<idx_t> xadj(nv + 1, 0), adjncy, vwgt(nv * nw, 0);
+    adjncy.reserve(nv * 2 * grid_.dim);
+    for (long v = 0; v < nv; ++v) {
+      const auto a = grid_.coords(cells[v]);
+      for (int d = 0; d < grid_.dim; ++d) {
+        if (periodic_[d]) continue;
         for (int s : {-1, 1}) {
           auto b = a;
           b[d] += s;
           if (b[d] < 0 || b[d] >= grid_.n[d]) continue;
-          adjncy.push_back(static_cast<idx_t>(grid_.index(b)));
+          adjncy.push_back(static_cast<idx_t>(vertex[grid_.index(b)]));
         }
-      xadj[c + 1] = static_cast<idx_t>(adjncy.size());
-      vwgt[nw * c] = static_cast<idx_t>(work[c]);  // particle work of the cell
-      if (rows) vwgt[nw * c + 1] = static_cast<idx_t>((*rows)[c]);
+      }
+      xadj[v + 1] = static_cast<idx_t>(adjncy.size());
     }
-    idx_t nvtxs = static_cast<idx_t>(nc), ncon = nw, nparts = size_, objval = 0;
+    for (long c = 0; c < nc; ++c) {
+      vwgt[nw * vertex[c]] += static_cast<idx_t>(work[c]);  // particle work of the cell
+      if (rows) vwgt[nw * vertex[c] + 1] += static_cast<idx_t>((*rows)[c]);
+    }
+    idx_t nvtxs = static_cast<idx_t>(nv), ncon = nw, nparts = size_, objval = 0;
     idx_t options[METIS_NOPTIONS];
     METIS_SetDefaultOptions(options);
     options[METIS_OPTION_SEED] = 1;  // deterministic partitions
     options[METIS_OPTION_CONTIG] = 1;
-    std::vector<idx_t> p(nc, 0);
+    std::vector<idx_t> p(nv, 0);
     int status = METIS_PartGraphKway(&nvtxs, &ncon, xadj.data(), adjncy.data(), vwgt.data(), nullptr, nullptr,
                                      &nparts, nullptr, nullptr, options, &objval, p.data());
     if (status != METIS_OK) {
@@ -96,11 +109,58 @@ std::vector<int> Domain::metis_parts(const std::vector<long>& work, const std::v
     }
     if (status != METIS_OK) part.assign(nc, -1);
     else
-      for (long c = 0; c < nc; ++c) part[c] = static_cast<int>(p[c]);
+      for (long c = 0; c < nc; ++c) part[c] = static_cast<int>(p[vertex[c]]);
   }
   MPI_Bcast(part.data(), static_cast<int>(nc), MPI_INT, 0, comm_);
   if (part[0] < 0) throw RunError("METIS_PartGraphKway failed to partition the cell graph");
   return part;
+}
+
+long Domain::column_of(long c) const {
+  if (!any_periodic()) return c;
+  auto a = grid_.coords(c);
+  for (int d = 0; d < grid_.dim; ++d)
+    if (periodic_[d]) a[d] = 0;
+  return grid_.index(a);
+}
+
+void Domain::set_periodic(const std::array<bool, 3>& axes, const Vec3& lo, const Vec3& hi, double radius) {
+  periodic_ = axes;
+  period_lo_ = lo;
+  period_hi_ = hi;
+  image_radius_ = radius;
+}
+
+void Domain::wrap_positions(Particles& P) const {
+  for (int d = 0; d < grid_.dim; ++d) {
+    if (!periodic_[d]) continue;
+    const double lo = period_lo_[d], hi = period_hi_[d], period = hi - lo;
+    for (std::size_t i = 0; i < P.n_owned; ++i) {
+      double& x = P.position[i][d];
+      if (x < lo) x += period;
+      else if (x >= hi) x -= period;
+    }
+  }
+}
+
+void Domain::add_images(Particles& P) {
+  image_source_.clear();
+  for (int d = 0; d < grid_.dim; ++d) {
+    if (!periodic_[d]) continue;
+    const double lo = period_lo_[d], hi = period_hi_[d], period = hi - lo;
+    // Owned, ghosts and the images of earlier axes (their corners need images too).
+    const std::size_t n = P.size_all();
+    for (std::size_t i = 0; i < n; ++i) {
+      const double x = P.position[i][d];
+      for (const double shift : {period, -period}) {
+        if (shift > 0 ? !(x < lo + image_radius_) : !(x >= hi - image_radius_)) continue;
+        ParticleRecord r = pack_record(P, i);
+        r.x[d] += shift;
+        push_record(P, r);
+        image_source_.push_back(static_cast<int32_t>(i));
+      }
+    }
+  }
 }
 
 void Domain::set_cell_owners(std::vector<int> owners) {
@@ -222,6 +282,7 @@ std::vector<std::vector<ParticleRecord>> take_leavers(Particles& P, const std::v
 
 void Domain::migrate(Particles& P, long step) {
   P.drop_ghosts();
+  wrap_positions(P);
   const std::size_t nn = neighbor_ranks_.size();
   // First pass: destination slot of every owned particle (-1 stays here), and errors.
   std::vector<int> dest(P.n_owned, -1);
@@ -379,12 +440,10 @@ void Domain::build_halo(Particles& P) {
     }
   }
   ghost_begin_ = P.n_owned;
-  if (nn == 0) {
-    recv_count_.clear();
-    return;
-  }
-  const auto recv = neighbor_exchange(comm_, neighbor_ranks_, send, &recv_count_);
-  for (const auto& r : recv) push_record(P, r);
+  recv_count_.clear();
+  if (nn > 0)
+    for (const auto& r : neighbor_exchange(comm_, neighbor_ranks_, send, &recv_count_)) push_record(P, r);
+  add_images(P);
 }
 
 std::size_t Domain::halo_sent() const {
@@ -394,6 +453,17 @@ std::size_t Domain::halo_sent() const {
 }
 
 void Domain::exchange_bytes(char* data, std::size_t elem) const {
+  exchange_ghosts(data, elem);
+  // Image ghosts after the MPI ghosts, in creation order (an image may copy an earlier one).
+  std::size_t image = ghost_begin_;
+  for (int c : recv_count_) image += static_cast<std::size_t>(c);
+  for (const int32_t src : image_source_) {
+    std::memcpy(data + image * elem, data + static_cast<std::size_t>(src) * elem, elem);
+    ++image;
+  }
+}
+
+void Domain::exchange_ghosts(char* data, std::size_t elem) const {
   const std::size_t nn = neighbor_ranks_.size();
   if (nn == 0) return;
   std::vector<std::vector<char>> sbuf(nn);

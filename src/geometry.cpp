@@ -36,8 +36,9 @@ struct Lattice {
     return false;
   }
   /// Open: the fluid domain (inside the tank, outside obstacles) and the air above the tank.
-  bool open(const std::array<long, 3>& i) const {
+  bool open(std::array<long, 3> i) const {
     for (int d = 0; d < p.dim; ++d) {
+      if (p.periodic[d]) i[d] = ((i[d] % n[d]) + n[d]) % n[d];  // the faces of a periodic axis are one
       if (i[d] < 0) return false;
       if (d != p.vertical() && i[d] >= n[d]) return false;
     }
@@ -89,8 +90,8 @@ void add_solids(const Lattice& lat, Particles& P, int64_t& next_id, const Partic
   const long nl = p.wall_layers;
   std::array<long, 3> lo{0, 0, 0}, hi{0, 0, 0};
   for (int d = 0; d < p.dim; ++d) {
-    lo[d] = -nl;
-    hi[d] = d == p.vertical() ? lat.n[d] - 1 : lat.n[d] + nl - 1;
+    lo[d] = p.periodic[d] ? 0 : -nl;  // no walls across a periodic axis
+    hi[d] = d == p.vertical() || p.periodic[d] ? lat.n[d] - 1 : lat.n[d] + nl - 1;
   }
   // Obstacles lie inside the tank, so their points are inside the generated range.
   for_each_point(lo, hi, [&](const std::array<long, 3>& i) {

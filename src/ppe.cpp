@@ -155,6 +155,23 @@ void sort_row(std::vector<PetscInt>& j, std::vector<PetscScalar>& a, std::size_t
   for (std::size_t k = b; k < e; ++k) std::tie(j[k], a[k]) = scratch[k - b];
 }
 
+/// Sum the values of equal columns in the sorted entries [b, end) and keep one entry each.
+void merge_duplicates(std::vector<PetscInt>& j, std::vector<PetscScalar>& a, std::size_t b) {
+  if (j.size() - b < 2) return;
+  std::size_t w = b;
+  for (std::size_t k = b + 1; k < j.size(); ++k) {
+    if (j[k] == j[w]) {
+      a[w] += a[k];
+    } else {
+      ++w;
+      j[w] = j[k];
+      a[w] = a[k];
+    }
+  }
+  j.resize(w + 1);
+  a.resize(w + 1);
+}
+
 }  // namespace
 
 namespace {
@@ -198,6 +215,17 @@ void SplitCsr::end_row(PetscInt local_row, double diagonal, bool only_diagonal) 
   // Columns in increasing order, as PETSc's AIJ rows (and hypre's conversion) expect.
   sort_row(dj, da, b, dj.size(), scratch_);
   sort_row(oj, oa, static_cast<std::size_t>(oi.back()), oj.size(), scratch_);
+  // With periodic axes a row can meet a column twice (a particle and its image) and its own
+  // row (a particle beside its own image): one entry per column, the own one on the diagonal.
+  merge_duplicates(dj, da, b);
+  merge_duplicates(oj, oa, static_cast<std::size_t>(oi.back()));
+  for (std::size_t k = b; k < dj.size(); ++k)
+    if (dj[k] == local_row) {
+      diagonal += da[k];
+      dj.erase(dj.begin() + k);
+      da.erase(da.begin() + k);
+      break;
+    }
   const auto pos = std::lower_bound(dj.begin() + b, dj.end(), local_row) - dj.begin();
   dj.insert(dj.begin() + pos, local_row);
   da.insert(da.begin() + pos, diagonal);

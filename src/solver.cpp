@@ -34,8 +34,10 @@ CellGrid case_cell_grid(const CaseParams& p) {
   g.h = p.re_lap_factor * p.coarsest();  // largest pair radius: halo of one cell is enough
   const double pad = (p.wall_layers + 1) * p.coarsest();
   for (int d = 0; d < p.dim; ++d) {
-    const double lo = p.tank.min[d] - pad;
-    double hi = p.tank.max[d] + pad;
+    // Along a periodic axis the pad holds the image ghosts, within a pair radius of the faces.
+    const double pad_d = p.periodic[d] ? std::max(pad, g.h + p.coarsest()) : pad;
+    const double lo = p.tank.min[d] - pad_d;
+    double hi = p.tank.max[d] + pad_d;
     if (d == p.vertical()) hi = p.tank.max[d] + (p.tank.max[d] - p.tank.min[d]);  // splash headroom
     g.origin[d] = lo;
     g.n[d] = std::max<long>(1, static_cast<long>(std::ceil((hi - lo) / g.h)));
@@ -66,7 +68,7 @@ Simulation::Simulation(MPI_Comm comm, const CaseParams& p, std::ostream& log)
   ppe_settings_ = PpeSettings{p.gamma, p.clamp_negative, p.walls_unknown, p.divergence_relaxation,
                               p.gamma_interface, p.preconditioner_radius, p.surface_hydrostatic};
   collision_ = CollisionSettings{p.collision, p.collision_distance, p.collision_restitution};
-  wall_guard_ = WallGuard{p.wall_guard, p.dim, p.tank, p.obstacles, p.collision_restitution};
+  wall_guard_ = WallGuard{p.wall_guard, p.dim, p.tank, p.obstacles, p.collision_restitution, p.periodic};
   l_min_ = p.finest();
   for (const auto& b : p.fluid)
     p_ref_ = std::max(p_ref_, p.rho * p.gravity.norm() * (b.max[p.vertical()] - p.tank.min[p.vertical()]));
@@ -107,6 +109,7 @@ void Simulation::initial_state(const CellGrid& grid) {
   });
   dom_ = std::make_unique<Domain>(comm_, grid);
   dom_->set_order_grid(search_grid_);
+  dom_->set_periodic(p_.periodic, p_.tank.min, p_.tank.max, p_.re_lap_factor * p_.coarsest());
   dom_->set_halo_radius_factor(model_.re_lap_factor);  // ghosts within a pair radius only
   if (p.balance_skewed) dom_->set_cell_owners(skewed_slab_owners(grid, work, nranks_));
   else dom_->partition(work, &rows);

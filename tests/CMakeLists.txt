@@ -198,6 +198,29 @@ foreach(np 2 4)
               ${CMAKE_CURRENT_SOURCE_DIR}/compare_fields.py ${RUNS}/run_multires_invariance_np_1
               ${RUNS}/run_multires_invariance_np_${np} --rtol 1e-6)
 endforeach()
+# Periodic axis (geometry.periodic: [y], image ghosts, columnar partition): a y-uniform 3D dam
+# break stays y-uniform (every line of particles along y keeps one x and z, to 1e-6 spacings,
+# and no velocity along y; without images the particles at the faces miss neighbours and the
+# lines spread), and np 2 and 4 agree with np 1 by particle id.
+foreach(np 1 2 4)
+  mrmps_run(run_periodic_np_${np} ${np} dambreak_3d_periodic_small.yaml time.max_steps=30
+            output.interval=0 output.every_steps=30 -pressure_ksp_rtol 1e-10)
+  mrmps_check(check_periodic_uniform_np_${np} run_periodic_np_${np}
+              ${CMAKE_CURRENT_SOURCE_DIR}/check_periodic.py ${RUNS}/run_periodic_np_${np} --axis 1)
+endforeach()
+# The same flow with a period of 0.04 m (4 particles; pair radius 0.031 m): pairs meet both
+# directly and through an image, and the PPE rows merge the duplicate columns.
+mrmps_run(run_periodic_narrow 2 dambreak_3d_periodic_small.yaml "geometry.tank.max=[0.6, 0.04, 0.4]"
+          "geometry.fluid=[{min: [0, 0, 0], max: [0.15, 0.04, 0.3]}]" time.max_steps=30
+          output.interval=0 output.every_steps=30 -pressure_ksp_rtol 1e-10)
+mrmps_check(check_periodic_narrow "run_periodic_np_1;run_periodic_narrow"
+            ${CMAKE_CURRENT_SOURCE_DIR}/check_periodic.py ${RUNS}/run_periodic_narrow --axis 1
+            --compare ${RUNS}/run_periodic_np_1)
+foreach(np 2 4)
+  mrmps_check(check_periodic_invariance_np_${np} "run_periodic_np_1;run_periodic_np_${np}"
+              ${CMAKE_CURRENT_SOURCE_DIR}/compare_fields.py ${RUNS}/run_periodic_np_1
+              ${RUNS}/run_periodic_np_${np} --rtol 1e-6)
+endforeach()
 
 # Load balance: a dam break started on a bad partition (rank 0 holds 5/8 of the work at 4
 # ranks) rebalances at the first check (step 20) below balance.threshold, and its fields at
@@ -238,6 +261,11 @@ mrmps_bad(balance_initial "command line override: key 'balance.initial': must be
           ${CMAKE_SOURCE_DIR}/cases/hydrostatic_2d.yaml balance.initial=slabs)
 mrmps_bad(gradient_reference "command line override: key 'ppe.gradient_reference': must be 'pressure' or 'hydrostatic'"
           ${CMAKE_SOURCE_DIR}/cases/hydrostatic_2d.yaml ppe.gradient_reference=dynamic)
+mrmps_bad(periodic_axis "command line override: key 'geometry.periodic.0': must be 'x' or 'y'"
+          ${CMAKE_SOURCE_DIR}/cases/dambreak_3d_small.yaml "geometry.periodic=[z]")
+mrmps_bad(periodic_short "key 'geometry.periodic': the tank is 0.02 long along axis 1, shorter than the largest pair radius"
+          ${CMAKE_SOURCE_DIR}/cases/dambreak_3d_periodic_small.yaml "geometry.tank.max=[0.6, 0.02, 0.4]"
+          "geometry.fluid=[{min: [0, 0, 0], max: [0.15, 0.02, 0.3]}]")
 mrmps_bad(surface_pressure "command line override: key 'free_surface.pressure': must be 'zero' or 'hydrostatic'"
           ${CMAKE_SOURCE_DIR}/cases/hydrostatic_2d.yaml free_surface.pressure=half)
 mrmps_bad(unknown_petsc_option "unknown PETSc option.*-pressure_ksp_rtoll"

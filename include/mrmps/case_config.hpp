@@ -6,6 +6,7 @@
 #include <map>
 #include <set>
 #include <stdexcept>
+#include <array>
 #include <string>
 #include <utility>
 #include <vector>
@@ -135,6 +136,7 @@ struct CaseParams {
   double re_lap_factor = 4.0;      ///< kernel.re_lap (re_lap / l0): Laplacian
   Box tank;                        ///< geometry.tank.min/max: inner faces of the walls
   int wall_layers = 3;             ///< geometry.tank.layers (1 wall + dummies)
+  std::array<bool, 3> periodic{false, false, false};  ///< geometry.periodic: axes without walls, wrapped
   std::vector<Box> fluid;          ///< geometry.fluid[].min/max
   std::vector<Box> obstacles;      ///< geometry.obstacles[].min/max
   double gamma = 0.01;             ///< ppe.gamma of Eq 9

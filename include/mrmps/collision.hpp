@@ -1,4 +1,5 @@
 #pragma once
+#include <array>
 /// @file collision.hpp
 /// Particle collision model (Koshizuka et al. 1998; Lee et al. 2011): pairs closer than
 /// `distance_ratio` times their mean size that approach each other lose the approaching
@@ -42,6 +43,7 @@ struct WallGuard {
   Box tank;
   std::vector<Box> obstacles;
   double restitution = 0.2;
+  std::array<bool, 3> periodic{false, false, false};  ///< no faces to guard (Domain wraps them)
 };
 
 /// Apply the guard to the owned fluid particles; returns how many were put back.

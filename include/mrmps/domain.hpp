@@ -75,6 +75,15 @@ class Domain {
   /// candidates in index order, and fine particles of one search cell sit together (with
   /// several sizes the partition's cells are the coarsest pair radius).
   void set_order_grid(const CellGrid& g) { order_grid_ = g; }
+  /// Periodic axes (geometry.periodic): the faces lo[d] and hi[d] are one. migrate() wraps
+  /// owned positions into [lo, hi); build_halo() adds image ghosts, copies shifted by the
+  /// period of every owned or ghost particle within `radius` (the largest pair radius) of a
+  /// periodic face, which exchange() refreshes from their sources; and the partition gives
+  /// whole columns along the periodic axes to one rank, so that every image a rank needs is
+  /// of a particle it holds. The period must be at least `radius`.
+  void set_periodic(const std::array<bool, 3>& axes, const Vec3& lo, const Vec3& hi, double radius);
+  /// Number of image ghosts of the last halo (the last ghosts of P).
+  std::size_t image_count() const { return image_source_.size(); }
   /// Create ghosts: copies of owned particles in cells next to other ranks' cells.
   void build_halo(Particles& P);
 
@@ -101,6 +110,7 @@ class Domain {
  private:
   void build_neighbor_sets();
   void exchange_bytes(char* data, std::size_t elem) const;
+  void exchange_ghosts(char* data, std::size_t elem) const;  ///< the MPI part of exchange_bytes
   /// Largest particle size of every owned cell next to another rank, sent to that rank;
   /// fills foreign_lmax_ for the cells of other ranks next to this one.
   void exchange_cell_sizes(const Particles& P);
@@ -121,6 +131,15 @@ class Domain {
   std::size_t ghost_begin_ = 0;
   double halo_k_ = 0;                ///< set_halo_radius_factor
   std::vector<double> foreign_lmax_;  ///< per cell: largest size in a neighbour rank's cell (0: none)
+  std::array<bool, 3> periodic_{false, false, false};  ///< set_periodic
+  Vec3 period_lo_ = Vec3::Zero(), period_hi_ = Vec3::Zero();
+  double image_radius_ = 0;
+  std::vector<int32_t> image_source_;  ///< per image ghost (after the MPI ghosts): local index copied
+  bool any_periodic() const { return periodic_[0] || periodic_[1] || periodic_[2]; }
+  void wrap_positions(Particles& P) const;
+  void add_images(Particles& P);
+  /// Cell index -> column index: the cell with its periodic coordinates set to 0.
+  long column_of(long c) const;
   std::vector<long> foreign_cells_;   ///< cells set in foreign_lmax_ (to reset them)
 };
 
