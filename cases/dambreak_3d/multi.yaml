@@ -4,8 +4,11 @@
 # Multi-MPS 0.01 / 0.02 / 0.04 m.
 # Tank 3.20 m long (MARIN: 3.22 m; shortened by 0.02 m so that its length is a multiple of
 # the coarsest spacing 0.04 m: the water travels 2.00 m instead of 2.02 m to the far wall),
-# 0.16 m wide (a slice: the experiment is two-dimensional in the mean, and 0.16 m keeps the
-# side walls' share of particles small enough for 2 cores), 0.96 m high (open top).
+# 0.96 m high (open top), and a 0.16 m slice of MARIN's 1 m wide tank, periodic across
+# (geometry.periodic: [y], no side walls): the probes sit on the centre line of a wide tank,
+# where the flow is two-dimensional in the mean, and side walls at 0.16 m cost the run-up to
+# P2 (docs/validation.md, "Periodic sides"). The walled slice of sessions 2-8 is
+# `geometry.periodic=[]` on the command line.
 # Zones (first match wins; faces on the 0.04 lattice):
 #   fine 0.01: the lower front of the column (x 0.64-1.2, z < 0.16), where the surge front
 #              comes from, and the far-wall region the front runs up (x > 2.88, z < 0.72);
@@ -30,6 +33,7 @@ resolution:
     - {min: [0.0, 0.0, 0.0], max: [3.2, 0.16, 0.24], spacing: 0.02}
 geometry:
   tank: {min: [0.0, 0.0, 0.0], max: [3.2, 0.16, 0.96]}
+  periodic: [y]
   fluid:
     - {min: [0.0, 0.0, 0.0], max: [1.2, 0.16, 0.6]}
 probes:
