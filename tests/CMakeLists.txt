@@ -59,6 +59,24 @@ mrmps_run(run_hydrostatic_2d_reference 2 hydrostatic_2d.yaml ppe.gradient_correc
           ppe.gradient_reference=hydrostatic)
 mrmps_check(check_hydrostatic_2d_reference run_hydrostatic_2d_reference ${CMAKE_CURRENT_SOURCE_DIR}/check_hydrostatic.py
             ${RUNS}/run_hydrostatic_2d_reference --depth 0.3 --time 1.0)
+# The same tanks without side walls (geometry.periodic): a layer of water at rest, periodic
+# in every horizontal axis, with the calm-tank settings (3D also with the hydrostatic surface
+# pressure for the level of the surface, docs/numerics.md "Surface pressure"). With walls these
+# settings leave 0.016 (2D), 0.020 (multi-resolution) and 0.074 m/s (3D) at the wall-surface
+# corners; without them every layer is at rest to well under the limit (session 8:
+# 0.0005, 0.0003 and 0.0008 m/s), which pins the remaining tank noise on the corners.
+set(CALM ppe.gradient_correction=true kernel.re=2.4 ppe.gradient_reference=hydrostatic)
+mrmps_run(run_hydrostatic_2d_periodic 2 hydrostatic_2d.yaml "geometry.periodic=[x]" ${CALM})
+mrmps_check(check_hydrostatic_2d_periodic run_hydrostatic_2d_periodic ${CMAKE_CURRENT_SOURCE_DIR}/check_hydrostatic.py
+            ${RUNS}/run_hydrostatic_2d_periodic --depth 0.3 --time 1.0)
+mrmps_run(run_hydrostatic_multires_2d_periodic 2 hydrostatic_multires_2d.yaml "geometry.periodic=[x]" ${CALM})
+mrmps_check(check_hydrostatic_multires_2d_periodic run_hydrostatic_multires_2d_periodic
+            ${CMAKE_CURRENT_SOURCE_DIR}/check_hydrostatic.py ${RUNS}/run_hydrostatic_multires_2d_periodic
+            --depth 0.3 --time 1.0 --interface 0.15)
+mrmps_run(run_hydrostatic_3d_periodic 2 hydrostatic_3d.yaml "geometry.periodic=[x, y]" ${CALM}
+          free_surface.pressure=hydrostatic)
+mrmps_check(check_hydrostatic_3d_periodic run_hydrostatic_3d_periodic ${CMAKE_CURRENT_SOURCE_DIR}/check_hydrostatic.py
+            ${RUNS}/run_hydrostatic_3d_periodic --depth 0.1 --time 1.0)
 mrmps_run(run_hydrostatic_3d 2 hydrostatic_3d.yaml)
 mrmps_check(check_hydrostatic_3d run_hydrostatic_3d ${CMAKE_CURRENT_SOURCE_DIR}/check_hydrostatic.py
             ${RUNS}/run_hydrostatic_3d --depth 0.1 --time 1.0)
