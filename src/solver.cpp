@@ -428,6 +428,9 @@ void Simulation::summary() {
   if (rank_ == 0 && nb_sum[2] > 0)
     log_ << "neighbour search: " << nb_sum[0] / nb_sum[2] << " neighbours, " << nb_sum[1] / nb_sum[2]
          << " candidates visited per particle\n";
+  long long images = static_cast<long long>(dom_->image_count()), images_sum = 0;  // collective
+  MPI_Reduce(&images, &images_sum, 1, MPI_LONG_LONG, MPI_SUM, 0, comm_);
+  if (rank_ == 0 && images_sum > 0) log_ << "periodic images of the last step: " << images_sum << " (all ranks)\n";
   if (rank_ != 0) return;
   char line[512];
   const double rate = wall > 0 ? double(n) * (step_ - first_step_) / wall / nranks_ : 0;
