@@ -55,27 +55,24 @@ void build_neighbor_list(const Particles& P, const CellGrid& grid, double radius
       reach[a * nlev + b] = static_cast<long>(
           std::ceil(pair_radius(radius_factor * levels[a], radius_factor * levels[b]) / grid.h - 1e-12));
 
-  // Capacity for the entries expected (the last build's mean per particle; 48 at the first),
-  // with 25% headroom: reserving exactly n * 48 reallocated the list whenever particles
-  // migrated in, and every reallocation raised the peak RSS (+1 MB per step on a 7k-particle
-  // rank; docs/performance.md, "Session 7: memory").
+  // Capacity for the entries expected (the last build's mean per particle; 48, and 24 for the
+  // near list, at the first), with 25% headroom: reserving exactly n * 48 reallocated the list
+  // whenever particles migrated in, and every reallocation raised the peak RSS (+1 MB per step
+  // on a 7k-particle rank; docs/performance.md, "Session 7: memory").
   const std::size_t last_n = out.offset.empty() ? 0 : out.offset.size() - 1;
-  const double per_particle = last_n > 0 ? static_cast<double>(out.index.size()) / last_n : 48.0;
-  const auto expected = static_cast<std::size_t>(per_particle * static_cast<double>(n));
-  out.offset.assign(n + 1, 0);
-  out.index.clear();
-  if (out.index.capacity() < expected) out.index.reserve(expected + expected / 4);
+  auto restart = [&](std::vector<std::size_t>& offset, std::vector<int32_t>& index, double first_guess) {
+    const double per_particle = last_n > 0 && !index.empty() ? static_cast<double>(index.size()) / last_n : first_guess;
+    const auto expected = static_cast<std::size_t>(per_particle * static_cast<double>(n));
+    offset.assign(n + 1, 0);
+    index.clear();
+    if (index.capacity() < expected) index.reserve(expected + expected / 4);
+  };
+  restart(out.offset, out.index, 48.0);
   out.visited = 0;
   out.near_factor = std::min(near_factor, radius_factor);
   const bool with_near = out.near_factor > 0;
   if (with_near) {
-    const double near_per = last_n > 0 && !out.near_index.empty()
-                                ? static_cast<double>(out.near_index.size()) / last_n
-                                : 24.0;
-    const auto near_expected = static_cast<std::size_t>(near_per * static_cast<double>(n));
-    out.near_offset.assign(n + 1, 0);
-    out.near_index.clear();
-    if (out.near_index.capacity() < near_expected) out.near_index.reserve(near_expected + near_expected / 4);
+    restart(out.near_offset, out.near_index, 24.0);
   } else {
     out.near_offset.clear();
     out.near_index.clear();

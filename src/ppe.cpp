@@ -215,17 +215,10 @@ void SplitCsr::end_row(PetscInt local_row, double diagonal, bool only_diagonal) 
   // Columns in increasing order, as PETSc's AIJ rows (and hypre's conversion) expect.
   sort_row(dj, da, b, dj.size(), scratch_);
   sort_row(oj, oa, static_cast<std::size_t>(oi.back()), oj.size(), scratch_);
-  // With periodic axes a row can meet a column twice (a particle and its image) and its own
-  // row (a particle beside its own image): one entry per column, the own one on the diagonal.
+  // With a period under twice the pair radius a row meets a column twice (a particle and its
+  // image): one entry per column. (Never its own row: the period is at least the pair radius.)
   merge_duplicates(dj, da, b);
   merge_duplicates(oj, oa, static_cast<std::size_t>(oi.back()));
-  for (std::size_t k = b; k < dj.size(); ++k)
-    if (dj[k] == local_row) {
-      diagonal += da[k];
-      dj.erase(dj.begin() + k);
-      da.erase(da.begin() + k);
-      break;
-    }
   const auto pos = std::lower_bound(dj.begin() + b, dj.end(), local_row) - dj.begin();
   dj.insert(dj.begin() + pos, local_row);
   da.insert(da.begin() + pos, diagonal);

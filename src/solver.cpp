@@ -95,6 +95,13 @@ void Simulation::check_petsc_options() {
   throw CaseError(msg + " (PETSc options of the pressure solver take the prefix -pressure_)");
 }
 
+void Simulation::make_domain(const CellGrid& grid) {
+  dom_ = std::make_unique<Domain>(comm_, grid);
+  dom_->set_order_grid(search_grid_);
+  dom_->set_periodic(p_.periodic, p_.tank.min, p_.tank.max, p_.re_lap_factor * p_.coarsest());
+  dom_->set_halo_radius_factor(model_.re_lap_factor);  // ghosts within a pair radius only
+}
+
 void Simulation::initial_state(const CellGrid& grid) {
   // Particles of the case geometry, METIS partition, halo, PND, initial pressure and dt.
   // Two passes over the generated particles, so that no rank holds them all: the first
@@ -107,10 +114,7 @@ void Simulation::initial_state(const CellGrid& grid) {
     add_cell_work(grid, x, kind, id, work, &rows);
     return is_body(kind);
   });
-  dom_ = std::make_unique<Domain>(comm_, grid);
-  dom_->set_order_grid(search_grid_);
-  dom_->set_periodic(p_.periodic, p_.tank.min, p_.tank.max, p_.re_lap_factor * p_.coarsest());
-  dom_->set_halo_radius_factor(model_.re_lap_factor);  // ghosts within a pair radius only
+  make_domain(grid);
   if (p.balance_skewed) dom_->set_cell_owners(skewed_slab_owners(grid, work, nranks_));
   else dom_->partition(work, &rows);
   bodies_.identify(body_particles);

@@ -32,10 +32,7 @@ std::vector<double> Simulation::restore(const CellGrid& grid) {
   // halo as at the end of Simulation::advance. No step is repeated.
   const double wall0 = MPI_Wtime();
   CheckpointData c = read_checkpoint(comm_, p_.restart);
-  dom_ = std::make_unique<Domain>(comm_, grid);
-  dom_->set_order_grid(search_grid_);
-  dom_->set_periodic(p_.periodic, p_.tank.min, p_.tank.max, p_.re_lap_factor * p_.coarsest());
-  dom_->set_halo_radius_factor(model_.re_lap_factor);  // as in Simulation::initial_state
+  make_domain(grid);  // as in Simulation::initial_state
   if (c.own_block) {
     dom_->set_cell_owners(std::move(c.cell_owners));
     P_ = std::move(c.particles);

@@ -66,6 +66,8 @@ class Simulation {
 
  private:
   double next_dt();
+  /// The domain of `grid`, configured for this case (search-cell order, periodic axes, halo radius).
+  void make_domain(const CellGrid& grid);
   void initial_state(const CellGrid& grid);
   /// Returns the load balancer's history of the checkpoint (empty unless same rank count).
   std::vector<double> restore(const CellGrid& grid);
