@@ -559,6 +559,8 @@ CaseParams read_case(const std::string& file, const std::vector<std::string>& ov
   p.gradient_correction = c.get_bool("ppe.gradient_correction", false);
   p.gradient_hydrostatic_reference =
       get_choice(c, "ppe.gradient_reference", "pressure", {"pressure", "hydrostatic"}) == "hydrostatic";
+  p.gradient_dry_walls_hydrostatic =
+      get_choice(c, "ppe.gradient_dry_walls", "zero", {"zero", "hydrostatic"}) == "hydrostatic";
 
   p.surface_pnd_low = c.get_double("free_surface.pnd_low", 0.80);
   p.surface_pnd_high = c.get_double("free_surface.pnd_high", 0.97);

@@ -18,6 +18,7 @@ MpsModel MpsModel::from_case(const CaseParams& p) {
   m.gradient_form = p.gradient_form;
   m.gradient_correction = p.gradient_correction;
   m.hydrostatic_reference = p.gradient_hydrostatic_reference;
+  m.dry_walls_hydrostatic = p.gradient_dry_walls_hydrostatic;
   m.at_re = lattice_constants(p.dim, p.re_factor);
   m.at_lap = lattice_constants(p.dim, p.re_lap_factor);
   return m;
@@ -75,6 +76,22 @@ void divergence(const MpsModel& m, const Particles& P, const NeighborList& nl,
   }
 }
 
+namespace {
+
+/// ppe.gradient_dry_walls: hydrostatic. A wall or dummy particle j above fluid particle i that
+/// carries no pressure (P_j <= 0: no water around it, or an extrapolation below zero) is dry:
+/// air, whose P = 0 is not the continuation of the water's field. In i's gradient it takes the
+/// hydrostatic continuation of i's pressure, P_i + rho g.(r_j - r_i) (P_d,i on the dynamic
+/// pressure), so at rest it neither pushes nor pulls, and it keeps its place in the corrective
+/// matrix (docs/numerics.md, "Dry walls").
+bool dry_wall_above(const MpsModel& m, const Particles& P, const std::vector<double>& p_full, std::size_t i,
+                    int32_t j, const Pair& q) {
+  return m.dry_walls_hydrostatic && P.kind[i] == kFluid && (P.kind[j] == kWall || P.kind[j] == kDummy) &&
+         !(p_full[j] > 0) && m.gravity.dot(q.r) < 0;
+}
+
+}  // namespace
+
 void pressure_gradient(const MpsModel& m, const Particles& P, const NeighborList& nl,
                        const std::vector<double>& p_full, std::vector<Vec3>& out, BodyReaction* bodies) {
   out.resize(P.size_all());
@@ -108,9 +125,11 @@ void pressure_gradient(const MpsModel& m, const Particles& P, const NeighborList
     bool touches = false;
     if (split) std::fill(sb.begin(), sb.end(), Vec3::Zero());
     for_each_neighbor(m, P, nl, i, m.re_factor, [&](int32_t j, const Pair& q, double W, double A) {
-      const double pair = m.gradient_form == GradientForm::kSymmetric ? p[j] + p[i]
-                          : m.gradient_form == GradientForm::kMin     ? p[j] - p_hat
-                                                                      : p[j] - p[i];
+      const double pj =
+          dry_wall_above(m, P, p_full, i, j, q) ? p[i] + (dynamic ? 0.0 : m.rho * m.gravity.dot(q.r)) : p[j];
+      const double pair = m.gradient_form == GradientForm::kSymmetric ? pj + p[i]
+                          : m.gradient_form == GradientForm::kMin     ? pj - p_hat
+                                                                      : pj - p[i];
       const Vec3 term = pair / (q.dist * q.dist) * W * A * q.r;
       s += term;
       if (split && (*bodies->body_of)[j] >= 0) {

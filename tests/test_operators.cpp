@@ -126,3 +126,55 @@ TEST(Operators, PerturbedLatticeErrorIsBounded) {
     EXPECT_LT(e.lap, dim == 2 ? 0.48 : 0.17);
   }
 }
+
+namespace {
+
+/// Largest |grad P - rho g| / (rho |g|) over the fluid particles next to a side wall in the top
+/// two rows of water at rest: 2D, l0 = 0.01, a wall column (1 wall + 2 dummy layers) that rises
+/// 6 l0 above the water, P = rho |g| (z_s - z) on the water and the wetted wall, 0 on the dry
+/// wall; the calm-tank gradient (min form, corrective matrix, re = 2.4, hydrostatic reference).
+double wall_corner_gradient_error(bool dry_walls_hydrostatic) {
+  const double l0 = 0.01, rho = 1000, g = 9.81;
+  MpsModel m = test::model(2, 2.4, 4.0);
+  m.gravity = Vec3(0, -g, 0);
+  m.gradient_correction = true;
+  m.hydrostatic_reference = true;
+  m.dry_walls_hydrostatic = dry_walls_hydrostatic;
+  const int nx = 12, ny = 16, surface_row = 9;
+  const double zs = surface_row * l0;
+  Particles P;
+  int64_t id = 0;
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const int32_t kind = i < 2 ? kDummy : i == 2 ? kWall : kFluid;
+      if (kind == kFluid && j > surface_row) continue;  // air above the water
+      const Vec3 x(i * l0, j * l0, 0.0);
+      P.push_back(x, Vec3::Zero(), std::max(0.0, rho * g * (zs - x[1])), kind, l0, id++);
+      if (kind == kFluid && j == surface_row) P.free_surface.back() = 1;
+    }
+  P.n_owned = P.size_all();
+  NeighborList nl;
+  build_neighbor_list(P, test::grid_for(2, ny, l0, m.re_lap(l0)), m.re_lap_factor, nl);
+  std::vector<Vec3> grad;
+  pressure_gradient(m, P, nl, P.pressure, grad);
+  double err = 0;
+  for (std::size_t i = 0; i < P.n_owned; ++i)
+    if (P.kind[i] == kFluid && P.position[i][0] < 4.5 * l0 && P.position[i][1] > zs - 1.5 * l0)
+      err = std::max(err, (grad[i] - rho * m.gravity).norm() / (rho * g));
+  return err;
+}
+
+}  // namespace
+
+TEST(Operators, DryWallsHydrostaticHoldTheWallSurfaceCornerAtRest) {
+  // The dry wall above the water carries P = 0 where the water's linear field would be
+  // negative; in the corrected gradient of the particles beside it that reads as a push down
+  // and away from the wall (docs/numerics.md, "Dry walls"). With ppe.gradient_dry_walls:
+  // hydrostatic they take the continuation of the particle's own field, and the gradient of
+  // the linear field is exact again.
+  const double with = wall_corner_gradient_error(true), without = wall_corner_gradient_error(false);
+  std::printf("wall-surface corner: |grad P - rho g| / rho g = %.3g (dry walls hydrostatic), %.3g (zero)\n", with,
+              without);
+  EXPECT_LT(with, 1e-10);
+  EXPECT_GT(without, 0.05);
+}

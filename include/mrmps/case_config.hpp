@@ -152,6 +152,7 @@ struct CaseParams {
   GradientForm gradient_form = GradientForm::kMin;  ///< ppe.gradient: symmetric | min | difference
   bool gradient_correction = false;///< ppe.gradient_correction: corrective matrix on the gradient
   bool gradient_hydrostatic_reference = false;  ///< ppe.gradient_reference: "pressure" or "hydrostatic"
+  bool gradient_dry_walls_hydrostatic = false;  ///< ppe.gradient_dry_walls: "zero" or "hydrostatic"
   double surface_pnd_low = 0.80;   ///< free_surface.pnd_low (n < low n0: surface)
   double surface_pnd_high = 0.97;  ///< free_surface.pnd_high (n >= high n0: interior)
   double surface_alpha = 0.9;      ///< free_surface.alpha (|F| > alpha |F|0)

@@ -22,6 +22,7 @@ struct MpsModel {
   GradientForm gradient_form = GradientForm::kMin;  ///< pair pressure of pressure_gradient
   bool gradient_correction = false;  ///< multiply the gradient by [D/n0 sum r r^T W / r^2]^-1
   bool hydrostatic_reference = false;  ///< ppe.gradient_reference: hydrostatic (pressure_gradient)
+  bool dry_walls_hydrostatic = false;  ///< ppe.gradient_dry_walls: hydrostatic (pressure_gradient)
   LatticeConstants at_re;   ///< n0, |F|0 for PND, gradient, divergence, surface
   LatticeConstants at_lap;  ///< n0 and lambda0/l0^2 for the Laplacian
 
