@@ -486,9 +486,7 @@ CaseParams read_case(const std::string& file, const std::vector<std::string>& ov
 
   p.spacing = c.require_double("particles.spacing");
   require_positive(c, "particles.spacing", p.spacing);
-  p.re_factor = c.get_double("kernel.re", 2.1);
   p.re_lap_factor = c.get_double("kernel.re_lap", D == 2 ? 4.0 : 3.1);
-  require_positive(c, "kernel.re", p.re_factor - 1.0);
   require_positive(c, "kernel.re_lap", p.re_lap_factor - 1.0);
 
   p.tank = read_box(c, "geometry.tank", D);
@@ -518,6 +516,10 @@ CaseParams read_case(const std::string& file, const std::vector<std::string>& ov
   for (std::size_t i = 0; i < no; ++i)
     p.obstacles.push_back(read_box(c, "geometry.obstacles." + std::to_string(i), D));
   read_zones(c, p);
+  // kernel.re 2.4 (the paper's 2.1 gains 1.3% energy in the dam break and leaves the
+  // multi-resolution tank moving with the default gradient; docs/numerics.md, "Dry walls").
+  p.re_factor = c.get_double("kernel.re", 2.4);
+  require_positive(c, "kernel.re", p.re_factor - 1.0);
   for (int d = 0; d < D; ++d) {
     if (!p.periodic[d]) continue;
     if (d == p.vertical()) c.fail("geometry.periodic", "the vertical axis cannot be periodic");
@@ -539,9 +541,10 @@ CaseParams read_case(const std::string& file, const std::vector<std::string>& ov
   p.divergence_relaxation = c.get_double("ppe.divergence_relaxation", 0.5);
   if (!(p.divergence_relaxation > 0 && p.divergence_relaxation <= 1))
     c.fail("ppe.divergence_relaxation", "must lie in (0, 1]");
-  // Default: the PND / gradient radius (docs/numerics.md, "Preconditioner on a sparser matrix").
-  p.preconditioner_radius =
-      c.get_double("ppe.preconditioner_radius", p.re_factor < p.re_lap_factor ? p.re_factor : 0.0);
+  // Default: the PND / gradient radius, at most 2.1 (docs/numerics.md, "Preconditioner on a
+  // sparser matrix"; with kernel.re 2.4, 2.1 is 8% faster, measured in "Dry walls").
+  const double pc_default = std::min(p.re_factor, 2.1);
+  p.preconditioner_radius = c.get_double("ppe.preconditioner_radius", pc_default < p.re_lap_factor ? pc_default : 0.0);
   if (p.preconditioner_radius != 0 && !(p.preconditioner_radius > 1 && p.preconditioner_radius <= p.re_lap_factor))
     c.fail("ppe.preconditioner_radius", "must be 0 (off) or lie in (1, kernel.re_lap]");
   p.collision = c.get_bool("collision.enabled", true);
@@ -550,17 +553,17 @@ CaseParams read_case(const std::string& file, const std::vector<std::string>& ov
   p.wall_guard = c.get_bool("collision.wall_guard", true);
   if (p.collision_distance <= 0 || p.collision_distance >= 1) c.fail("collision.distance", "must lie in (0, 1)");
   if (p.collision_restitution < 0 || p.collision_restitution > 1) c.fail("collision.restitution", "must lie in [0, 1]");
-  const std::string walls = get_choice(c, "ppe.walls", "unknowns", {"extrapolated", "unknowns"});
+  const std::string walls = get_choice(c, "ppe.walls", "extrapolated", {"extrapolated", "unknowns"});
   p.walls_unknown = walls == "unknowns";
   const std::string grad = get_choice(c, "ppe.gradient", "min", {"symmetric", "min", "difference"});
   p.gradient_form = grad == "symmetric" ? GradientForm::kSymmetric
                     : grad == "min"     ? GradientForm::kMin
                                         : GradientForm::kDifference;
-  p.gradient_correction = c.get_bool("ppe.gradient_correction", false);
+  p.gradient_correction = c.get_bool("ppe.gradient_correction", true);
   p.gradient_hydrostatic_reference =
-      get_choice(c, "ppe.gradient_reference", "pressure", {"pressure", "hydrostatic"}) == "hydrostatic";
+      get_choice(c, "ppe.gradient_reference", "hydrostatic", {"pressure", "hydrostatic"}) == "hydrostatic";
   p.gradient_dry_walls_hydrostatic =
-      get_choice(c, "ppe.gradient_dry_walls", "zero", {"zero", "hydrostatic"}) == "hydrostatic";
+      get_choice(c, "ppe.gradient_dry_walls", "hydrostatic", {"zero", "hydrostatic"}) == "hydrostatic";
 
   p.surface_pnd_low = c.get_double("free_surface.pnd_low", 0.80);
   p.surface_pnd_high = c.get_double("free_surface.pnd_high", 0.97);

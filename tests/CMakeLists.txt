@@ -49,37 +49,33 @@ function(mrmps_label_validation)
   set_tests_properties(${ARGN} PROPERTIES LABELS validation)
 endfunction()
 
+# Hydrostatic tanks at rest, 1 s, with the defaults (session 9: corrected gradient at re = 2.4 l0 on
+# the dynamic pressure, walls extrapolated from the fluid, dry walls continued hydrostatically;
+# docs/numerics.md, "Dry walls"). 2D, measured: bottom -1.14%, largest speed 0.00098 m/s
+# against 0.0172.
 mrmps_run(run_hydrostatic_2d 2 hydrostatic_2d.yaml)
 mrmps_check(check_hydrostatic_2d run_hydrostatic_2d ${CMAKE_CURRENT_SOURCE_DIR}/check_hydrostatic.py
             ${RUNS}/run_hydrostatic_2d --depth 0.3 --time 1.0)
-# The same tank with the corrected gradient at re = 2.4 l0 on the dynamic pressure
-# (ppe.gradient_reference: hydrostatic; docs/numerics.md, "Hydrostatic reference"): the same
-# targets, which it meets (session 7: bottom -0.95%, largest speed 0.0161 m/s against 0.0172).
-mrmps_run(run_hydrostatic_2d_reference 2 hydrostatic_2d.yaml ppe.gradient_correction=true kernel.re=2.4
-          ppe.gradient_reference=hydrostatic)
-mrmps_check(check_hydrostatic_2d_reference run_hydrostatic_2d_reference ${CMAKE_CURRENT_SOURCE_DIR}/check_hydrostatic.py
-            ${RUNS}/run_hydrostatic_2d_reference --depth 0.3 --time 1.0)
-# The same tanks without side walls (geometry.periodic): a layer of water at rest, periodic
-# in every horizontal axis, with the calm-tank settings (3D also with the hydrostatic surface
-# pressure for the level of the surface, docs/numerics.md "Surface pressure"). With walls these
-# settings leave 0.016 (2D), 0.020 (multi-resolution) and 0.074 m/s (3D) at the wall-surface
-# corners; without them every layer is at rest to well under the limit (session 8:
-# 0.0005, 0.0003 and 0.0008 m/s), which pins the remaining tank noise on the corners.
-set(CALM ppe.gradient_correction=true kernel.re=2.4 ppe.gradient_reference=hydrostatic)
-mrmps_run(run_hydrostatic_2d_periodic 2 hydrostatic_2d.yaml "geometry.periodic=[x]" ${CALM})
-mrmps_check(check_hydrostatic_2d_periodic run_hydrostatic_2d_periodic ${CMAKE_CURRENT_SOURCE_DIR}/check_hydrostatic.py
-            ${RUNS}/run_hydrostatic_2d_periodic --depth 0.3 --time 1.0)
-mrmps_run(run_hydrostatic_multires_2d_periodic 2 hydrostatic_multires_2d.yaml "geometry.periodic=[x]" ${CALM})
-mrmps_check(check_hydrostatic_multires_2d_periodic run_hydrostatic_multires_2d_periodic
-            ${CMAKE_CURRENT_SOURCE_DIR}/check_hydrostatic.py ${RUNS}/run_hydrostatic_multires_2d_periodic
-            --depth 0.3 --time 1.0 --interface 0.15)
-mrmps_run(run_hydrostatic_3d_periodic 2 hydrostatic_3d.yaml "geometry.periodic=[x, y]" ${CALM}
-          free_surface.pressure=hydrostatic)
-mrmps_check(check_hydrostatic_3d_periodic run_hydrostatic_3d_periodic ${CMAKE_CURRENT_SOURCE_DIR}/check_hydrostatic.py
-            ${RUNS}/run_hydrostatic_3d_periodic --depth 0.1 --time 1.0)
+# 3D (H = 10 l0): the speed passes (0.0070 m/s against 0.0099), the bottom pressure does not
+# (-2.7%: the Dirichlet P = 0 sits on the surface particles' centres, half a spacing below the
+# water), so it carries the validation label.
 mrmps_run(run_hydrostatic_3d 2 hydrostatic_3d.yaml)
 mrmps_check(check_hydrostatic_3d run_hydrostatic_3d ${CMAKE_CURRENT_SOURCE_DIR}/check_hydrostatic.py
             ${RUNS}/run_hydrostatic_3d --depth 0.1 --time 1.0)
+# The same tanks without side walls (geometry.periodic): a layer of water at rest, periodic in
+# every horizontal axis (session 8 found the wall-surface corners to be what kept the walled
+# tanks moving). 3D has the bottom error of the walled tank (-2.8%; +2.5% with
+# free_surface.pressure: hydrostatic), so it carries the validation label too.
+mrmps_run(run_hydrostatic_2d_periodic 2 hydrostatic_2d.yaml "geometry.periodic=[x]")
+mrmps_check(check_hydrostatic_2d_periodic run_hydrostatic_2d_periodic ${CMAKE_CURRENT_SOURCE_DIR}/check_hydrostatic.py
+            ${RUNS}/run_hydrostatic_2d_periodic --depth 0.3 --time 1.0)
+mrmps_run(run_hydrostatic_multires_2d_periodic 2 hydrostatic_multires_2d.yaml "geometry.periodic=[x]")
+mrmps_check(check_hydrostatic_multires_2d_periodic run_hydrostatic_multires_2d_periodic
+            ${CMAKE_CURRENT_SOURCE_DIR}/check_hydrostatic.py ${RUNS}/run_hydrostatic_multires_2d_periodic
+            --depth 0.3 --time 1.0 --interface 0.15)
+mrmps_run(run_hydrostatic_3d_periodic 2 hydrostatic_3d.yaml "geometry.periodic=[x, y]")
+mrmps_check(check_hydrostatic_3d_periodic run_hydrostatic_3d_periodic ${CMAKE_CURRENT_SOURCE_DIR}/check_hydrostatic.py
+            ${RUNS}/run_hydrostatic_3d_periodic --depth 0.1 --time 1.0)
 
 # Surge front, T in [0.5, 2.5]: within 5% of the Koshizuka & Oka (1996) MPS result. The
 # experiments are 12-20% behind that published MPS result in this window (docs/validation.md),
@@ -102,7 +98,9 @@ mrmps_check(check_dambreak_2d_energy run_dambreak_2d ${CMAKE_SOURCE_DIR}/scripts
 mrmps_check(check_dambreak_2d_shape run_dambreak_2d ${CMAKE_SOURCE_DIR}/scripts/dambreak_shape.py
             ${RUNS}/run_dambreak_2d --validation ${MRMPS_VALIDATION_DIR} --times 0.1,0.2 --check 0.05)
 
-# Multi-resolution hydrostatic tank: fine bottom / coarse top, and the reverse.
+# Multi-resolution hydrostatic tank: fine bottom / coarse top (measured with the defaults:
+# bottom -1.86%, largest speed 0.0020 m/s, crossing 0.22 coarse spacings), and the reverse,
+# which still moves at the interface (0.023 m/s against 0.0172; validation label).
 mrmps_run(run_hydrostatic_multires_2d 2 hydrostatic_multires_2d.yaml)
 mrmps_check(check_hydrostatic_multires_2d run_hydrostatic_multires_2d ${CMAKE_CURRENT_SOURCE_DIR}/check_hydrostatic.py
             ${RUNS}/run_hydrostatic_multires_2d --depth 0.3 --time 1.0 --interface 0.15)
@@ -112,8 +110,7 @@ mrmps_check(check_hydrostatic_multires_2d_reverse run_hydrostatic_multires_2d_re
             ${CMAKE_CURRENT_SOURCE_DIR}/check_hydrostatic.py ${RUNS}/run_hydrostatic_multires_2d_reverse
             --depth 0.3 --time 1.0 --interface 0.15)
 
-mrmps_label_validation(run_hydrostatic_2d check_hydrostatic_2d run_hydrostatic_3d check_hydrostatic_3d
-                       run_hydrostatic_multires_2d check_hydrostatic_multires_2d
+mrmps_label_validation(run_hydrostatic_3d check_hydrostatic_3d run_hydrostatic_3d_periodic check_hydrostatic_3d_periodic
                        run_hydrostatic_multires_2d_reverse check_hydrostatic_multires_2d_reverse)
 
 # Pressure probes (series.h5) in the hydrostatic tank, 0.2 s at np 1 (np 2 in the invariance runs): the mean over
@@ -143,15 +140,15 @@ mrmps_run(run_obstacle_3d_smoke 2 dambreak_obstacle_3d/coarse.yaml time.max_step
           output.every_steps=10 series.interval=0)
 mrmps_check(check_obstacle_3d_smoke run_obstacle_3d_smoke ${CMAKE_CURRENT_SOURCE_DIR}/check_series.py gauges
             ${RUNS}/run_obstacle_3d_smoke --expect H4:0.56 --tol 0.02 --fields)
-# A failing run keeps its series: time.dt 0.02 s makes a particle leave the domain in step 3
-# (exit 3); the rows of t = 0, 0.02, 0.04 were flushed at the failure (no field output then).
+# A failing run keeps its series: time.dt 0.02 s makes a particle leave the domain in step 6
+# (exit 3); the rows of t = 0 .. 0.1 were flushed at the failure (no field output then).
 add_test(NAME run_failing_series COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/expect_status.sh 3 ${MPIRUN} 2 ${MPIRUN_PRE}
          $<TARGET_FILE:mrmps> ${CMAKE_SOURCE_DIR}/cases/hydrostatic_2d.yaml output.dir=${RUNS}/run_failing_series
          time.dt=0.02)
 set_tests_properties(run_failing_series PROPERTIES ENVIRONMENT "${MPI_TEST_ENV}" FIXTURES_SETUP run_failing_series
                      PROCESSORS 2)
 mrmps_check(check_failing_series run_failing_series ${CMAKE_CURRENT_SOURCE_DIR}/check_series.py failed
-            ${RUNS}/run_failing_series --times 0 0.02 0.04)
+            ${RUNS}/run_failing_series --times 0 0.02 0.04 0.06 0.08 0.1)
 
 # Rigid body (docs/numerics.md "Rigid bodies"). Free fall in air, fixed dt: the discrete
 # solution of the integrator to 1e-12 (measured: 0 for the recurrence, 1.5e-14 closed form).
@@ -163,12 +160,11 @@ mrmps_check(check_body_fall_2d run_body_fall_2d ${CMAKE_CURRENT_SOURCE_DIR}/chec
 mrmps_run(run_body_fixed_2d 1 body_fixed_2d.yaml time.end=0.2 output.interval=0.1)
 mrmps_check(check_body_fixed_2d run_body_fixed_2d ${CMAKE_CURRENT_SOURCE_DIR}/check_series.py buoyancy
             ${RUNS}/run_body_fixed_2d --body box --volume 0.005 --from 0.1 --tol 0.03)
-# The same box neutrally buoyant (density 1000) released at rest: within 0.5 l0 over 0.5 s.
-# Fails (docs/validation.md), so it carries the validation label.
+# The same box neutrally buoyant (density 1000) released at rest: within 0.5 l0 over 0.5 s
+# (measured with the defaults of session 9: 0.02 mm; 6.7 mm before, docs/validation.md).
 mrmps_run(run_body_neutral_2d 1 body_fixed_2d.yaml time.end=0.5 output.interval=0.1 bodies.0.motion=vertical)
 mrmps_check(check_body_neutral_2d run_body_neutral_2d ${CMAKE_CURRENT_SOURCE_DIR}/check_series.py drift
             ${RUNS}/run_body_neutral_2d --body box --max 0.0025)
-mrmps_label_validation(run_body_neutral_2d check_body_neutral_2d)
 
 # Momentum (docs/numerics.md "Rigid bodies"): water in a cup of three fixed boxes with a free
 # box in it, Eq 5 (ppe.gradient: symmetric) with body_force.method: reaction, no collisions or

@@ -39,9 +39,14 @@ inline CellGrid grid_for(int dim, int n, double l0, double h) {
   return g;
 }
 
-/// A model with the given radii factors (uniform fluid, rho 1000).
+/// A model with the given radii factors (uniform fluid, rho 1000) and the gradient of the
+/// paper, Eq 18 as written: no corrective matrix, no hydrostatic reference, no dry-wall
+/// continuation (the case defaults add those; tests of them set them).
 inline MpsModel model(int dim, double re, double re_lap) {
   CaseParams p;
+  p.gradient_correction = false;
+  p.gradient_hydrostatic_reference = false;
+  p.gradient_dry_walls_hydrostatic = false;
   p.dim = dim;
   p.re_factor = re;
   p.re_lap_factor = re_lap;

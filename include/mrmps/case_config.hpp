@@ -132,7 +132,7 @@ struct CaseParams {
   Vec3 gravity{0, -9.81, 0};       ///< fluid.gravity
   double spacing = 0;              ///< particles.spacing (l0 outside every resolution zone)
   std::vector<Zone> zones;         ///< resolution.zones[] {min, max, spacing}: first match wins
-  double re_factor = 2.1;          ///< kernel.re (re / l0): PND, gradient, divergence, surface
+  double re_factor = 2.4;          ///< kernel.re (re / l0): PND, gradient, divergence, surface
   double re_lap_factor = 4.0;      ///< kernel.re_lap (re_lap / l0): Laplacian
   Box tank;                        ///< geometry.tank.min/max: inner faces of the walls
   int wall_layers = 3;             ///< geometry.tank.layers (1 wall + dummies)
@@ -148,11 +148,11 @@ struct CaseParams {
   bool clamp_negative = true;      ///< ppe.clamp_negative
   double divergence_relaxation = 0.5; ///< ppe.divergence_relaxation (beta on the div V* term)
   double preconditioner_radius = 0;   ///< ppe.preconditioner_radius: pairs the preconditioner sees (factor of l0; 0: all)
-  bool walls_unknown = true;       ///< ppe.walls: "unknowns" (first layer in the PPE) or "extrapolated"
+  bool walls_unknown = false;      ///< ppe.walls: "unknowns" (first layer in the PPE) or "extrapolated"
   GradientForm gradient_form = GradientForm::kMin;  ///< ppe.gradient: symmetric | min | difference
-  bool gradient_correction = false;///< ppe.gradient_correction: corrective matrix on the gradient
-  bool gradient_hydrostatic_reference = false;  ///< ppe.gradient_reference: "pressure" or "hydrostatic"
-  bool gradient_dry_walls_hydrostatic = false;  ///< ppe.gradient_dry_walls: "zero" or "hydrostatic"
+  bool gradient_correction = true; ///< ppe.gradient_correction: corrective matrix on the gradient
+  bool gradient_hydrostatic_reference = true;  ///< ppe.gradient_reference: "pressure" or "hydrostatic"
+  bool gradient_dry_walls_hydrostatic = true;  ///< ppe.gradient_dry_walls: "zero" or "hydrostatic"
   double surface_pnd_low = 0.80;   ///< free_surface.pnd_low (n < low n0: surface)
   double surface_pnd_high = 0.97;  ///< free_surface.pnd_high (n >= high n0: interior)
   double surface_alpha = 0.9;      ///< free_surface.alpha (|F| > alpha |F|0)

@@ -21,7 +21,9 @@ bodies:
   - {name: right, shape: box, min: [0.32, 0.08], max: [0.35, 0.25], motion: fixed, density: 1000}
   - {name: B, shape: box, min: [0.16, 0.12], max: [0.24, 0.16], density: 700, motion: vertical}
 ppe:
-  gradient: symmetric
+  gradient: symmetric        # Eq 18 as written: the pairwise-conservative form
+  gradient_correction: false
+  gradient_reference: pressure
 body_force:
   method: reaction
 collision:
