@@ -96,7 +96,8 @@ void pressure_gradient(const MpsModel& m, const Particles& P, const NeighborList
                        const std::vector<double>& p_full, std::vector<Vec3>& out, BodyReaction* bodies) {
   out.resize(P.size_all());
   const double c = m.dim / m.at_re.n0;
-  std::vector<Vec3> sb(bodies ? bodies->reaction->size() : 0);  // body terms of particle i
+  // Body terms of particle i, as the sums below: sb_p[b] = sum p_j w_ij, sb_1[b] = sum w_ij.
+  std::vector<Vec3> sb_p(bodies ? bodies->reaction->size() : 0), sb_1(sb_p.size());
   // ppe.gradient_reference: hydrostatic. The pair terms act on P_d = P - rho g.r, and
   // grad P = grad P_d + rho g. The hydrostatic part is then exact on any arrangement, and the
   // repulsion of the min form, (P_i - P^_i) sum r W / r^2, sees only the dynamic pressure
@@ -115,29 +116,36 @@ void pressure_gradient(const MpsModel& m, const Particles& P, const NeighborList
         dynamic = dynamic && (*bodies->body_of)[j] < 0;
       });
     const std::vector<double>& p = dynamic ? p_dyn : p_full;
-    double p_hat = p[i];  // P^_i: the smallest pressure around i (Koshizuka et al. 1998)
-    if (m.gradient_form == GradientForm::kMin)
-      for_each_neighbor(m, P, nl, i, m.re_factor,
-                        [&](int32_t j, const Pair&, double, double) { p_hat = std::min(p_hat, p[j]); });
-    Vec3 s = Vec3::Zero();
+    // One pass: with w_ij = W A r_ij / r_ij^2, the pair sum sum (p_j + k) w_ij is
+    // sum p_j w_ij + k sum w_ij, where k = p_i (symmetric), -P^_i (min) or -p_i (difference),
+    // and P^_i, the smallest pressure around i (Koshizuka et al. 1998), is found on the way.
+    double p_hat = p[i];
+    Vec3 s_p = Vec3::Zero(), s_1 = Vec3::Zero();
     Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
     const bool split = bodies && P.kind[i] == kFluid;
     bool touches = false;
-    if (split) std::fill(sb.begin(), sb.end(), Vec3::Zero());
+    if (split) {
+      std::fill(sb_p.begin(), sb_p.end(), Vec3::Zero());
+      std::fill(sb_1.begin(), sb_1.end(), Vec3::Zero());
+    }
     for_each_neighbor(m, P, nl, i, m.re_factor, [&](int32_t j, const Pair& q, double W, double A) {
       const double pj =
           dry_wall_above(m, P, p_full, i, j, q) ? p[i] + (dynamic ? 0.0 : m.rho * m.gravity.dot(q.r)) : p[j];
-      const double pair = m.gradient_form == GradientForm::kSymmetric ? pj + p[i]
-                          : m.gradient_form == GradientForm::kMin     ? pj - p_hat
-                                                                      : pj - p[i];
-      const Vec3 term = pair / (q.dist * q.dist) * W * A * q.r;
-      s += term;
+      const Vec3 w = (W * A / (q.dist * q.dist)) * q.r;
+      s_p += pj * w;
+      s_1 += w;
+      p_hat = std::min(p_hat, p[j]);
       if (split && (*bodies->body_of)[j] >= 0) {
-        sb[(*bodies->body_of)[j]] += bodies->symmetric ? Vec3((p[j] + p[i]) / (q.dist * q.dist) * W * A * q.r) : term;
+        sb_p[(*bodies->body_of)[j]] += pj * w;
+        sb_1[(*bodies->body_of)[j]] += w;
         touches = true;
       }
-      if (m.gradient_correction) M += (c * W * A / (q.dist * q.dist)) * (q.r * q.r.transpose());
+      if (m.gradient_correction) M += c * w * q.r.transpose();
     });
+    const double k = m.gradient_form == GradientForm::kSymmetric ? p[i]
+                     : m.gradient_form == GradientForm::kMin     ? -p_hat
+                                                                 : -p[i];
+    Vec3 s = s_p + k * s_1;
     Eigen::Matrix3d C = Eigen::Matrix3d::Identity();
     if (m.gradient_correction) {
       // Corrective matrix (Khayyer & Gotoh 2011): exact for linear fields on any arrangement.
@@ -151,7 +159,9 @@ void pressure_gradient(const MpsModel& m, const Particles& P, const NeighborList
     if (dynamic) out[i] += m.rho * m.gravity;  // grad P = grad P_d + rho g
     if (touches) {
       const double volume = m.mass(P.size[i]) / m.rho;  // m_i / rho
-      for (std::size_t b = 0; b < sb.size(); ++b) (*bodies->reaction)[b] += volume * c * (C * sb[b]);
+      const double kb = bodies->symmetric ? p[i] : k;  // reaction_symmetric: P_i + P_j on body pairs
+      for (std::size_t b = 0; b < sb_p.size(); ++b)
+        (*bodies->reaction)[b] += volume * c * (C * Vec3(sb_p[b] + kb * sb_1[b]));
     }
   }
 }

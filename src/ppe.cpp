@@ -157,9 +157,11 @@ void sort_row(std::vector<PetscInt>& j, std::vector<PetscScalar>& a, std::size_t
 
 /// Sum the values of equal columns in the sorted entries [b, end) and keep one entry each.
 void merge_duplicates(std::vector<PetscInt>& j, std::vector<PetscScalar>& a, std::size_t b) {
-  if (j.size() - b < 2) return;
-  std::size_t w = b;
-  for (std::size_t k = b + 1; k < j.size(); ++k) {
+  // Most rows have none (only pairs that meet directly and through a periodic image do).
+  const auto first = std::adjacent_find(j.begin() + static_cast<std::ptrdiff_t>(b), j.end());
+  if (first == j.end()) return;
+  std::size_t w = static_cast<std::size_t>(first - j.begin());
+  for (std::size_t k = w + 1; k < j.size(); ++k) {
     if (j[k] == j[w]) {
       a[w] += a[k];
     } else {
