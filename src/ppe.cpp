@@ -206,7 +206,7 @@ void SplitCsr::clear(PetscInt row_begin, PetscInt row_end, std::size_t upper_bou
   clear_keeping_room(oa, upper_bound);
 }
 
-void SplitCsr::end_row(PetscInt local_row, double diagonal, bool only_diagonal) {
+void SplitCsr::end_row(PetscInt local_row, double diagonal, bool only_diagonal, bool merge) {
   const std::size_t b = static_cast<std::size_t>(di.back());
   if (only_diagonal) {
     dj.resize(b);
@@ -219,8 +219,10 @@ void SplitCsr::end_row(PetscInt local_row, double diagonal, bool only_diagonal) 
   sort_row(oj, oa, static_cast<std::size_t>(oi.back()), oj.size(), scratch_);
   // With a period under twice the pair radius a row meets a column twice (a particle and its
   // image): one entry per column. (Never its own row: the period is at least the pair radius.)
-  merge_duplicates(dj, da, b);
-  merge_duplicates(oj, oa, static_cast<std::size_t>(oi.back()));
+  if (merge) {
+    merge_duplicates(dj, da, b);
+    merge_duplicates(oj, oa, static_cast<std::size_t>(oi.back()));
+  }
   const auto pos = std::lower_bound(dj.begin() + b, dj.end(), local_row) - dj.begin();
   dj.insert(dj.begin() + pos, local_row);
   da.insert(da.begin() + pos, diagonal);
@@ -285,8 +287,8 @@ void PressureSolver::assemble(const MpsModel& m, const PpeSettings& s, const Par
     // An isolated unknown with no PPE neighbour: P = 0.
     const bool isolated = !(diag > 0);
     const double a_diag = isolated ? 1.0 : diag;
-    a_rows_.end_row(k, a_diag, isolated);
-    if (sparse_pc) p_rows_.end_row(k, pdiag > 0 ? pdiag : a_diag, isolated);  // no near neighbour: A's
+    a_rows_.end_row(k, a_diag, isolated, s.periodic);
+    if (sparse_pc) p_rows_.end_row(k, pdiag > 0 ? pdiag : a_diag, isolated, s.periodic);  // no near neighbour: A's
     // Eq 9 source: velocity divergence and PND deviation, times -m_i.
     const double gamma = interface ? s.gamma_interface : s.gamma;
     const double src = s.divergence_relaxation * (1.0 - gamma) * m.rho / dt * div_v[i] -

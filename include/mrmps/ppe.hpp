@@ -22,6 +22,7 @@ struct PpeSettings {
   double gamma_interface = 0.001;  ///< gamma of particles with a neighbour of another size
   double preconditioner_radius = 0;  ///< build the preconditioner on pairs within this factor of l0 (0: all)
   bool surface_hydrostatic = false;  ///< free-surface fluid keeps the pressure set_surface_pressures gave it (else 0)
+  bool periodic = false;  ///< geometry.periodic on some axis: a row may meet a column twice (a particle and its image)
 };
 
 /// Result of one pressure solve.
@@ -53,7 +54,8 @@ class SplitCsr {
   /// An off-diagonal entry (global column `col`) of the current row.
   void add(PetscInt col, double value) {
     if (col >= begin_ && col < end_) {
-      dj.push_back(col - begin_);
+      const PetscInt local = col - begin_;  // an lvalue: push_back(const T&) inlines, emplace_back did not
+      dj.push_back(local);
       da.push_back(value);
     } else {
       oj.push_back(col);
@@ -61,7 +63,8 @@ class SplitCsr {
     }
   }
   /// Close local row `local_row` with its diagonal; `only_diagonal` drops the other entries.
-  void end_row(PetscInt local_row, double diagonal, bool only_diagonal);
+  /// `merge`: sum the entries of equal columns (only periodic images make them).
+  void end_row(PetscInt local_row, double diagonal, bool only_diagonal, bool merge);
   /// The matrix on these arrays (collective).
   Mat create(MPI_Comm comm, PetscInt n_global);
 
