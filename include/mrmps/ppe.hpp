@@ -17,7 +17,7 @@ namespace mrmps {
 struct PpeSettings {
   double gamma = 0.01;          ///< weight of the PND term in Eq 9
   bool clamp_negative = true;   ///< P < 0 set to 0 after the solve
-  bool walls_unknown = true;    ///< first wall layer in the PPE (dummies outside it)
+  bool walls_unknown = false;   ///< first wall layer in the PPE, dummies outside it (ppe.walls: unknowns; default extrapolated)
   double divergence_relaxation = 0.5;  ///< factor on the velocity-divergence term of Eq 9
   double gamma_interface = 0.001;  ///< gamma of particles with a neighbour of another size
   double preconditioner_radius = 0;  ///< build the preconditioner on pairs within this factor of l0 (0: all)
