@@ -569,7 +569,11 @@ CaseParams read_case(const std::string& file, const std::vector<std::string>& ov
   p.surface_pnd_high = c.get_double("free_surface.pnd_high", 0.97);
   p.surface_alpha = c.get_double("free_surface.alpha", 0.9);
   p.surface_wall_pnd = c.get_double("free_surface.wall_pnd", 0.97);
-  p.surface_hydrostatic = get_choice(c, "free_surface.pressure", "zero", {"zero", "hydrostatic"}) == "hydrostatic";
+  p.surface_hydrostatic =
+      get_choice(c, "free_surface.pressure", "hydrostatic", {"zero", "hydrostatic"}) == "hydrostatic";
+  p.surface_dry_walls_air = get_choice(c, "free_surface.dry_walls", "air", {"air", "solid"}) == "air";
+  p.laplacian_hydrostatic_reference =
+      get_choice(c, "ppe.laplacian_reference", "hydrostatic", {"pressure", "hydrostatic"}) == "hydrostatic";
 
   p.initial_hydrostatic = c.get_bool("initial.hydrostatic", true);
   p.t_end = c.require_double("time.end");

@@ -8,7 +8,11 @@ namespace mrmps {
 
 Vec3 surface_vector(const MpsModel& m, const Particles& P, const NeighborList& nl, std::size_t i) {
   Vec3 F = Vec3::Zero();
-  for_each_neighbor(m, P, nl, i, m.re_factor, [&](int32_t, const Pair& q, double W, double A) {
+  // free_surface.dry_walls: air. A dry wall above i (dry_wall_above) is left out, as the air it
+  // stands in: a particle at the corner of the water surface and a wall is then flagged like
+  // the rest of the surface row, and its F points up (docs/numerics.md, "Surface level").
+  for_each_neighbor(m, P, nl, i, m.re_factor, [&](int32_t j, const Pair& q, double W, double A) {
+    if (m.dry_walls_air && dry_wall_above(m, P, P.pressure, i, j, q)) return;
     F -= q.r / q.dist * W * A;  // (r_i - r_j) / |r_i - r_j| W, Eq 14
   });
   return m.dim / m.at_re.n0 * F;

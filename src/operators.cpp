@@ -19,6 +19,8 @@ MpsModel MpsModel::from_case(const CaseParams& p) {
   m.gradient_correction = p.gradient_correction;
   m.hydrostatic_reference = p.gradient_hydrostatic_reference;
   m.dry_walls_hydrostatic = p.gradient_dry_walls_hydrostatic;
+  m.surface_difference = p.surface_hydrostatic;
+  m.dry_walls_air = p.surface_dry_walls_air;
   m.at_re = lattice_constants(p.dim, p.re_factor);
   m.at_lap = lattice_constants(p.dim, p.re_lap_factor);
   return m;
@@ -78,16 +80,14 @@ void divergence(const MpsModel& m, const Particles& P, const NeighborList& nl,
 
 namespace {
 
-/// ppe.gradient_dry_walls: hydrostatic. A wall or dummy particle j above fluid particle i that
-/// carries no pressure (P_j <= 0: no water around it, or an extrapolation below zero) is dry:
-/// air, whose P = 0 is not the continuation of the water's field. In i's gradient it takes the
-/// hydrostatic continuation of i's pressure, P_i + rho g.(r_j - r_i) (P_d,i on the dynamic
-/// pressure), so at rest it neither pushes nor pulls, and it keeps its place in the corrective
-/// matrix (docs/numerics.md, "Dry walls").
-bool dry_wall_above(const MpsModel& m, const Particles& P, const std::vector<double>& p_full, std::size_t i,
-                    int32_t j, const Pair& q) {
-  return m.dry_walls_hydrostatic && P.kind[i] == kFluid && (P.kind[j] == kWall || P.kind[j] == kDummy) &&
-         !(p_full[j] > 0) && m.gravity.dot(q.r) < 0;
+/// ppe.gradient_dry_walls: hydrostatic. A dry wall above fluid particle i (dry_wall_above: P_j <= 0,
+/// no water around it or an extrapolation below zero) is air, whose P = 0 is not the continuation
+/// of the water's field. In i's gradient it takes the hydrostatic continuation of i's pressure,
+/// P_i + rho g.(r_j - r_i) (P_d,i on the dynamic pressure), so at rest it neither pushes nor
+/// pulls, and it keeps its place in the corrective matrix (docs/numerics.md, "Dry walls").
+bool dry_wall_replaced(const MpsModel& m, const Particles& P, const std::vector<double>& p_full, std::size_t i,
+                       int32_t j, const Pair& q) {
+  return m.dry_walls_hydrostatic && dry_wall_above(m, P, p_full, i, j, q);
 }
 
 }  // namespace
@@ -130,7 +130,7 @@ void pressure_gradient(const MpsModel& m, const Particles& P, const NeighborList
     }
     for_each_neighbor(m, P, nl, i, m.re_factor, [&](int32_t j, const Pair& q, double W, double A) {
       const double pj =
-          dry_wall_above(m, P, p_full, i, j, q) ? p[i] + (dynamic ? 0.0 : m.rho * m.gravity.dot(q.r)) : p[j];
+          dry_wall_replaced(m, P, p_full, i, j, q) ? p[i] + (dynamic ? 0.0 : m.rho * m.gravity.dot(q.r)) : p[j];
       const Vec3 w = (W * A / (q.dist * q.dist)) * q.r;
       s_p += pj * w;
       s_1 += w;
@@ -142,9 +142,12 @@ void pressure_gradient(const MpsModel& m, const Particles& P, const NeighborList
       }
       if (m.gradient_correction) M += c * w * q.r.transpose();
     });
-    const double k = m.gradient_form == GradientForm::kSymmetric ? p[i]
-                     : m.gradient_form == GradientForm::kMin     ? -p_hat
-                                                                 : -p[i];
+    // A free-surface particle with a hydrostatic Dirichlet value (free_surface.pressure:
+    // hydrostatic) takes the difference form: the min form's (P_i - P^_i) sum w would push it
+    // off the water by the half-layer pressure wherever a neighbour is lower, a wall beside it
+    // or a dry wall (docs/numerics.md, "Surface level"). With P_i = 0 and P >= 0 the two agree.
+    const bool difference = m.gradient_form == GradientForm::kDifference || (m.surface_difference && P.free_surface[i]);
+    const double k = m.gradient_form == GradientForm::kSymmetric ? p[i] : difference ? -p[i] : -p_hat;
     Vec3 s = s_p + k * s_1;
     Eigen::Matrix3d C = Eigen::Matrix3d::Identity();
     if (m.gradient_correction) {

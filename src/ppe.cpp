@@ -264,6 +264,13 @@ void PressureSolver::assemble(const MpsModel& m, const PpeSettings& s, const Par
   p_rows_.clear(row_begin_, row_end, sparse_pc ? entries_bound : 0);
   const double n0 = m.at_re.n0;
   std::vector<double> rhs(n_local_);
+  // Row i reads sum_j a_ij (P_i - P_j) = -m_i src_i (Eq 9 with the Laplacian of Eq 8). With
+  // ppe.laplacian_reference: hydrostatic the Laplacian acts on P_d = P - rho g.r instead (the
+  // same reference as the gradient's), which adds sum_j a_ij rho g.(r_i - r_j) to the known
+  // side: 0 on a full symmetric stencil, where the Laplacian of a linear field vanishes, but
+  // not next to the free surface, where the stencil is cut and the Laplacian of P's hydrostatic
+  // part is not 0. There it raised the second row by 0.05 rho g l0 in the first steps, and the surface
+  // row climbed until 0.2 l0 above its place in a 3D tank (docs/numerics.md, "Surface level").
   for (PetscInt k = 0; k < n_local_; ++k) {
     const std::size_t i = row_particle_[k];
     const double Li = P.size[i], scale = row_scale(m, Li);
@@ -276,6 +283,7 @@ void PressureSolver::assemble(const MpsModel& m, const PpeSettings& s, const Par
       const bool pj = sparse_pc && pr.dist < pair_radius(s.preconditioner_radius * Li,
                                                          s.preconditioner_radius * P.size[j]);
       diag += a;
+      if (s.laplacian_hydrostatic) dirichlet -= a * m.rho * m.gravity.dot(pr.r);  // see above
       if (pj) pdiag += a;
       if (P.ppe_row[j] >= 0) {
         a_rows_.add(P.ppe_row[j], -a);

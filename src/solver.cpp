@@ -67,7 +67,7 @@ Simulation::Simulation(MPI_Comm comm, const CaseParams& p, std::ostream& log)
   surface_ = SurfaceRule{p.surface_pnd_low, p.surface_pnd_high, p.surface_alpha, p.surface_wall_pnd};
   ppe_settings_ = PpeSettings{p.gamma, p.clamp_negative, p.walls_unknown, p.divergence_relaxation,
                               p.gamma_interface, p.preconditioner_radius, p.surface_hydrostatic,
-                              p.periodic[0] || p.periodic[1] || p.periodic[2]};
+                              p.laplacian_hydrostatic_reference, p.periodic[0] || p.periodic[1] || p.periodic[2]};
   collision_ = CollisionSettings{p.collision, p.collision_distance, p.collision_restitution};
   wall_guard_ = WallGuard{p.wall_guard, p.dim, p.tank, p.obstacles, p.collision_restitution, p.periodic};
   l_min_ = p.finest();

@@ -56,16 +56,14 @@ endfunction()
 mrmps_run(run_hydrostatic_2d 2 hydrostatic_2d.yaml)
 mrmps_check(check_hydrostatic_2d run_hydrostatic_2d ${CMAKE_CURRENT_SOURCE_DIR}/check_hydrostatic.py
             ${RUNS}/run_hydrostatic_2d --depth 0.3 --time 1.0)
-# 3D (H = 10 l0): the speed passes (0.0070 m/s against 0.0099), the bottom pressure does not
-# (-2.7%: the Dirichlet P = 0 sits on the surface particles' centres, half a spacing below the
-# water), so it carries the validation label.
+# 3D (H = 10 l0): measured -0.69%, 0.0016 m/s against 0.0099 (session 10's surface level,
+# docs/numerics.md; with P = 0 on the surface particles' centres the bottom was -2.7%).
 mrmps_run(run_hydrostatic_3d 2 hydrostatic_3d.yaml)
 mrmps_check(check_hydrostatic_3d run_hydrostatic_3d ${CMAKE_CURRENT_SOURCE_DIR}/check_hydrostatic.py
             ${RUNS}/run_hydrostatic_3d --depth 0.1 --time 1.0)
 # The same tanks without side walls (geometry.periodic): a layer of water at rest, periodic in
 # every horizontal axis (session 8 found the wall-surface corners to be what kept the walled
-# tanks moving). 3D has the bottom error of the walled tank (-2.8%; +2.5% with
-# free_surface.pressure: hydrostatic), so it carries the validation label too.
+# tanks moving). 3D: -0.92%, 7e-5 m/s (session 10; -2.8% with P = 0 on the surface centres).
 mrmps_run(run_hydrostatic_2d_periodic 2 hydrostatic_2d.yaml "geometry.periodic=[x]")
 mrmps_check(check_hydrostatic_2d_periodic run_hydrostatic_2d_periodic ${CMAKE_CURRENT_SOURCE_DIR}/check_hydrostatic.py
             ${RUNS}/run_hydrostatic_2d_periodic --depth 0.3 --time 1.0)
@@ -99,8 +97,9 @@ mrmps_check(check_dambreak_2d_shape run_dambreak_2d ${CMAKE_SOURCE_DIR}/scripts/
             ${RUNS}/run_dambreak_2d --validation ${MRMPS_VALIDATION_DIR} --times 0.1,0.2 --check 0.05)
 
 # Multi-resolution hydrostatic tank: fine bottom / coarse top (measured with the defaults:
-# bottom -1.86%, largest speed 0.0020 m/s, crossing 0.22 coarse spacings), and the reverse,
-# which still moves at the interface (0.023 m/s against 0.0172; validation label).
+# bottom -0.31%, largest speed 0.0067 m/s, crossing 0.03 coarse spacings), and the reverse
+# (-0.09%, 0.0021 m/s, 0.10; it moved at 0.021 m/s at the interface before session 10's
+# ppe.laplacian_reference: hydrostatic).
 mrmps_run(run_hydrostatic_multires_2d 2 hydrostatic_multires_2d.yaml)
 mrmps_check(check_hydrostatic_multires_2d run_hydrostatic_multires_2d ${CMAKE_CURRENT_SOURCE_DIR}/check_hydrostatic.py
             ${RUNS}/run_hydrostatic_multires_2d --depth 0.3 --time 1.0 --interface 0.15)
@@ -109,9 +108,6 @@ mrmps_run(run_hydrostatic_multires_2d_reverse 2 hydrostatic_multires_2d.yaml par
 mrmps_check(check_hydrostatic_multires_2d_reverse run_hydrostatic_multires_2d_reverse
             ${CMAKE_CURRENT_SOURCE_DIR}/check_hydrostatic.py ${RUNS}/run_hydrostatic_multires_2d_reverse
             --depth 0.3 --time 1.0 --interface 0.15)
-
-mrmps_label_validation(run_hydrostatic_3d check_hydrostatic_3d run_hydrostatic_3d_periodic check_hydrostatic_3d_periodic
-                       run_hydrostatic_multires_2d_reverse check_hydrostatic_multires_2d_reverse)
 
 # Pressure probes (series.h5) in the hydrostatic tank, 0.2 s at np 1 (np 2 in the invariance runs): the mean over
 # t >= 0.1 s within 2% of rho g depth at mid depth and near the bottom (measured: -0.66%
@@ -140,15 +136,16 @@ mrmps_run(run_obstacle_3d_smoke 2 dambreak_obstacle_3d/coarse.yaml time.max_step
           output.every_steps=10 series.interval=0)
 mrmps_check(check_obstacle_3d_smoke run_obstacle_3d_smoke ${CMAKE_CURRENT_SOURCE_DIR}/check_series.py gauges
             ${RUNS}/run_obstacle_3d_smoke --expect H4:0.56 --tol 0.02 --fields)
-# A failing run keeps its series: time.dt 0.02 s makes a particle leave the domain in step 6
-# (exit 3); the rows of t = 0 .. 0.1 were flushed at the failure (no field output then).
+# A failing run keeps its series: time.dt 0.02 s makes a particle leave the domain in step 16
+# (exit 3; step 6 before session 10's surface level); the rows of t = 0 .. 0.3 were flushed at
+# the failure (no field output then).
 add_test(NAME run_failing_series COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/expect_status.sh 3 ${MPIRUN} 2 ${MPIRUN_PRE}
          $<TARGET_FILE:mrmps> ${CMAKE_SOURCE_DIR}/cases/hydrostatic_2d.yaml output.dir=${RUNS}/run_failing_series
          time.dt=0.02)
 set_tests_properties(run_failing_series PROPERTIES ENVIRONMENT "${MPI_TEST_ENV}" FIXTURES_SETUP run_failing_series
                      PROCESSORS 2)
 mrmps_check(check_failing_series run_failing_series ${CMAKE_CURRENT_SOURCE_DIR}/check_series.py failed
-            ${RUNS}/run_failing_series --times 0 0.02 0.04 0.06 0.08 0.1)
+            ${RUNS}/run_failing_series --times 0 0.02 0.04 0.06 0.08 0.1 0.12 0.14 0.16 0.18 0.2 0.22 0.24 0.26 0.28 0.3)
 
 # Rigid body (docs/numerics.md "Rigid bodies"). Free fall in air, fixed dt: the discrete
 # solution of the integrator to 1e-12 (measured: 0 for the recurrence, 1.5e-14 closed form).

@@ -157,7 +157,9 @@ struct CaseParams {
   double surface_pnd_high = 0.97;  ///< free_surface.pnd_high (n >= high n0: interior)
   double surface_alpha = 0.9;      ///< free_surface.alpha (|F| > alpha |F|0)
   double surface_wall_pnd = 0.97;  ///< free_surface.wall_pnd (walls: n < wall_pnd n0)
-  bool surface_hydrostatic = false;///< free_surface.pressure: "zero" (Dirichlet P = 0) or "hydrostatic" (half layer)
+  bool surface_hydrostatic = true; ///< free_surface.pressure: "zero" (Dirichlet P = 0) or "hydrostatic" (half layer)
+  bool surface_dry_walls_air = true;  ///< free_surface.dry_walls: "air" or "solid" (Eq 14's F)
+  bool laplacian_hydrostatic_reference = true;  ///< ppe.laplacian_reference: "pressure" or "hydrostatic"
   bool initial_hydrostatic = true; ///< initial.hydrostatic: fluid boxes start at rho g depth
   double t_end = 0;                ///< time.end
   double dt_fixed = 0;             ///< time.dt (0: adaptive)

@@ -23,6 +23,8 @@ struct MpsModel {
   bool gradient_correction = false;  ///< multiply the gradient by [D/n0 sum r r^T W / r^2]^-1
   bool hydrostatic_reference = false;  ///< ppe.gradient_reference: hydrostatic (pressure_gradient)
   bool dry_walls_hydrostatic = false;  ///< ppe.gradient_dry_walls: hydrostatic (pressure_gradient)
+  bool surface_difference = false;  ///< free_surface.pressure: hydrostatic: surface particles' gradient in the difference form
+  bool dry_walls_air = false;  ///< free_surface.dry_walls: air (surface_vector, Eq 14)
   LatticeConstants at_re;   ///< n0, |F|0 for PND, gradient, divergence, surface
   LatticeConstants at_lap;  ///< n0 and lambda0/l0^2 for the Laplacian
 
@@ -38,6 +40,16 @@ struct Pair {
   Vec3 r;
   double dist;
 };
+
+/// A wall or dummy particle j above fluid particle i (r_ij = r_j - r_i against gravity) that
+/// carries no pressure, p[j] <= 0: dry, air rather than the continuation of the water's field
+/// (docs/numerics.md, "Dry walls"). The gradient (ppe.gradient_dry_walls) and the surface
+/// vector (free_surface.dry_walls) treat it so.
+inline bool dry_wall_above(const MpsModel& m, const Particles& P, const std::vector<double>& p, std::size_t i,
+                           int32_t j, const Pair& q) {
+  return P.kind[i] == kFluid && (P.kind[j] == kWall || P.kind[j] == kDummy) && !(p[j] > 0) &&
+         m.gravity.dot(q.r) < 0;
+}
 
 /// Visit the neighbours j of owned particle i within the (pair) radius factor `k`:
 /// f(j, pair, W_ij, A_{j->i}), in neighbour-list (global id) order.

@@ -22,6 +22,7 @@ struct PpeSettings {
   double gamma_interface = 0.001;  ///< gamma of particles with a neighbour of another size
   double preconditioner_radius = 0;  ///< build the preconditioner on pairs within this factor of l0 (0: all)
   bool surface_hydrostatic = false;  ///< free-surface fluid keeps the pressure set_surface_pressures gave it (else 0)
+  bool laplacian_hydrostatic = false;  ///< ppe.laplacian_reference: hydrostatic (the Laplacian acts on P - rho g.r)
   bool periodic = false;  ///< geometry.periodic on some axis: a row may meet a column twice (a particle and its image)
 };
 
