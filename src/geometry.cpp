@@ -7,6 +7,9 @@
 
 #include <array>
 #include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
 
 namespace mrmps {
 namespace {
@@ -128,6 +131,36 @@ void add_fluid(const Lattice& lat, Particles& P, int64_t& next_id, const Particl
 
 Particles generate_particles(const CaseParams& p) {
   return generate_particles(p, [](const Vec3&, int32_t, int64_t) { return true; });
+}
+
+std::vector<std::string> surface_offsets(const CaseParams& p) {
+  std::vector<std::string> out;
+  const int v = p.vertical();
+  for (double L : p.levels()) {
+    const Lattice lat = make_lattice(p, L);
+    for (std::size_t k = 0; k < p.fluid.size(); ++k) {
+      const Box& b = p.fluid[k];
+      // The highest lattice row with its centre in the box, and how far its cells reach above.
+      const long top = static_cast<long>(std::floor((b.max[v] - p.tank.min[v]) / L - 0.5 + 1e-9));
+      const double above = p.tank.min[v] + (top + 1) * L - b.max[v];
+      if (top < 0 || above < 1e-9 * L) continue;
+      std::array<long, 3> lo{0, 0, 0}, hi{lat.n[0] - 1, lat.n[1] - 1, p.dim == 3 ? lat.n[2] - 1 : 0};
+      lo[v] = hi[v] = top;
+      bool filled = false;
+      for_each_point(lo, hi, [&](const std::array<long, 3>& i) {
+        const Vec3 x = lat.position(i);
+        filled = filled || (lat.open(i) && lat.owns(x) && b.contains(x));
+      });
+      if (!filled) continue;
+      char msg[320];
+      std::snprintf(msg, sizeof msg,
+                    "key 'geometry.fluid.%zu': its top %g m is not on the lattice of the %g m particles that "
+                    "fill its top row; their cells reach %g m above it, and so does their free surface",
+                    k, b.max[v], L, above);
+      out.emplace_back(msg);
+    }
+  }
+  return out;
 }
 
 Particles generate_particles(const CaseParams& p, const ParticleFilter& store) {

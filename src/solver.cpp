@@ -347,6 +347,8 @@ int Simulation::run() {
          << ", end time " << p_.t_end << " s\n"
          << std::flush;
   if (rank_ == 0 && !restart_note_.empty()) log_ << restart_note_ << std::flush;
+  if (rank_ == 0)
+    for (const std::string& w : surface_offsets(p_)) log_ << "warning: case file '" << p_.case_file << "': " << w << "\n";
   checkpoints_.start(t_, wall_start_);
   int status = 0;
   try {

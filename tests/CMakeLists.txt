@@ -43,11 +43,6 @@ function(mrmps_check name fixtures)
   add_test(NAME ${name} COMMAND ${PYTHON_FOR_TESTS} ${ARGN})
   set_tests_properties(${name} PROPERTIES FIXTURES_REQUIRED "${fixtures}")
 endfunction()
-# Physics validation (label "validation"): not in the default suite while they fail;
-# scripts/validate runs them (docs/validation.md has their status).
-function(mrmps_label_validation)
-  set_tests_properties(${ARGN} PROPERTIES LABELS validation)
-endfunction()
 
 # Hydrostatic tanks at rest, 1 s, with the defaults (session 9: corrected gradient at re = 2.4 l0 on
 # the dynamic pressure, walls extrapolated from the fluid, dry walls continued hydrostatically;

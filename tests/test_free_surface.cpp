@@ -80,3 +80,62 @@ TEST(FreeSurface, HydrostaticSurfacePressureFollowsTheFaceDirection) {
   EXPECT_EQ(at(n / 2, 0), 0.0);  // bottom face: F points down
   EXPECT_EQ(at(n / 2, n / 2), 123.0);  // interior: not a surface particle
 }
+
+namespace {
+
+/// 3D water at rest in the corner of two walls (x < 0 and y < 0: 1 wall + 2 dummy layers each,
+/// rising 4 l0 above the water), l0 = 0.01, surface row at k = 6: flags and surface pressure of
+/// the fluid particle at the top of the vertical edge, next to both walls.
+struct EdgeCorner {
+  bool flagged;
+  double pressure;
+};
+
+EdgeCorner edge_corner(bool dry_walls_air) {
+  const double l0 = 0.01, rho = 1000, g = 9.81;
+  CaseParams c;
+  c.dim = 3;
+  c.re_factor = 2.4;
+  c.re_lap_factor = 3.1;
+  c.gravity = Vec3(0, 0, -g);
+  c.surface_dry_walls_air = dry_walls_air;
+  const MpsModel m = MpsModel::from_case(c);
+  const int n = 10, surface = 6, top = surface + 4;
+  Particles P;
+  int64_t id = 0;
+  std::size_t corner = 0;
+  for (int k = 0; k <= top; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        const int layer = 3 - std::min(std::min(i, j), 3);  // 3, 2: dummy; 1: wall; 0: fluid
+        const int32_t kind = layer >= 2 ? kDummy : layer == 1 ? kWall : kFluid;
+        if (kind == kFluid && k > surface) continue;  // air above the water
+        const Vec3 x(i * l0, j * l0, k * l0);
+        const double zs = (surface + 0.5) * l0;  // the water's surface, half a layer above the top row
+        if (kind == kFluid && i == 3 && j == 3 && k == surface) corner = P.size_all();
+        P.push_back(x, Vec3::Zero(), std::max(0.0, rho * g * (zs - x[2])), kind, l0, id++);
+      }
+  P.n_owned = P.size_all();
+  NeighborList nl;
+  build_neighbor_list(P, test::grid_for(3, top + 1, l0, m.re_lap(l0)), m.re_lap_factor, nl);
+  number_density(m, P, nl, P.number_density);
+  detect_free_surface(m, SurfaceRule{}, P, nl);
+  set_surface_pressures(m, P, nl);
+  return {P.free_surface[corner] != 0, P.pressure[corner]};
+}
+
+}  // namespace
+
+TEST(FreeSurface, DryWallsAsAirFlagTheTopOfAWallEdge) {
+  // free_surface.dry_walls: air (docs/numerics.md, "Surface level"). At the top of a vertical
+  // edge, the dry walls above on two sides fill enough of the particle's upper half that |F|
+  // stays under alpha |F|0 (n = 0.84 n0, between pnd_low and pnd_high): not flagged, it was a
+  // PPE unknown with a 15% PND deficit and rose off the water. Seen as air, they leave the
+  // particle's neighbourhood complete below and empty above: flagged, F straight up, so it
+  // takes the full half layer rho g L / 2.
+  const EdgeCorner air = edge_corner(true), solid = edge_corner(false);
+  const double half_layer = 1000.0 * 9.81 * 0.01 / 2;
+  EXPECT_TRUE(air.flagged);
+  EXPECT_NEAR(air.pressure, half_layer, 1e-9 * half_layer);
+  EXPECT_FALSE(solid.flagged);
+}

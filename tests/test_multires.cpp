@@ -150,3 +150,22 @@ TEST(MultiResolution, ZonesGenerateNonOverlappingLevels) {
     }
   }
 }
+
+TEST(MultiResolution, SurfaceOffsetsNameTheLevelWhoseTopSticksOut) {
+  // Water 0.3 m deep with the surface in a 0.04 m zone: the top row of 0.04 m particles is
+  // centred on 0.30 (0.02 + 7 x 0.04) and reaches 0.32, 0.02 m above the water, while the
+  // 0.02 m particles end at 0.30; the water-entry case had that layout until session 10 and
+  // its water flowed from the coarse to the medium zone at 0.15 m/s before the impact.
+  const std::string c = std::string(MRMPS_CASES) + "/water_entry_3d/coarse.yaml";
+  const auto old_zones =
+      surface_offsets(read_case(c, {"output.dir=/tmp/x", "resolution.zones.1.min=[0.2, 0.0, 0.12]",
+                                    "resolution.zones.1.max=[0.8, 0.12, 0.92]"}));
+  ASSERT_EQ(old_zones.size(), 1u);
+  EXPECT_NE(old_zones[0].find("geometry.fluid.0"), std::string::npos) << old_zones[0];
+  EXPECT_NE(old_zones[0].find("0.04 m particles"), std::string::npos) << old_zones[0];
+  EXPECT_NE(old_zones[0].find("0.02 m above"), std::string::npos) << old_zones[0];
+  EXPECT_TRUE(surface_offsets(read_case(c, {"output.dir=/tmp/x"})).empty());  // the case as shipped
+  EXPECT_TRUE(surface_offsets(read_case(std::string(MRMPS_CASES) + "/hydrostatic_multires_2d.yaml",
+                                        {"output.dir=/tmp/x"}))
+                  .empty());
+}

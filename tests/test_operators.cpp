@@ -133,15 +133,19 @@ namespace {
 /// two rows of water at rest: 2D, l0 = 0.01, a wall column (1 wall + 2 dummy layers) that rises
 /// 6 l0 above the water, P = rho |g| (z_s - z) on the water and the wetted wall, 0 on the dry
 /// wall; the calm-tank gradient (min form, corrective matrix, re = 2.4, hydrostatic reference).
-double wall_corner_gradient_error(bool dry_walls_hydrostatic) {
+/// `surface_layers`: the water's surface z_s lies that many spacings above the top row's
+/// centres (0: Eq 9's P = 0 on them; 0.5: free_surface.pressure: hydrostatic).
+double wall_corner_gradient_error(bool dry_walls_hydrostatic, double surface_layers = 0,
+                                  bool surface_difference = false) {
   const double l0 = 0.01, rho = 1000, g = 9.81;
   MpsModel m = test::model(2, 2.4, 4.0);
   m.gravity = Vec3(0, -g, 0);
   m.gradient_correction = true;
   m.hydrostatic_reference = true;
   m.dry_walls_hydrostatic = dry_walls_hydrostatic;
+  m.surface_difference = surface_difference;
   const int nx = 12, ny = 16, surface_row = 9;
-  const double zs = surface_row * l0;
+  const double zs = (surface_row + surface_layers) * l0;
   Particles P;
   int64_t id = 0;
   for (int j = 0; j < ny; ++j)
@@ -177,4 +181,16 @@ TEST(Operators, DryWallsHydrostaticHoldTheWallSurfaceCornerAtRest) {
               without);
   EXPECT_LT(with, 1e-10);
   EXPECT_GT(without, 0.05);
+}
+
+TEST(Operators, SurfaceDifferenceFormHoldsAHydrostaticSurfaceValueAtRest) {
+  // free_surface.pressure: hydrostatic gives the top row rho g L/2, the half layer above it
+  // (docs/numerics.md, "Surface level"). The min form then adds (P_i - P^_i) sum w at a surface
+  // particle whose neighbour is lower, here the dry wall at 0 beside the corner, and lifts it
+  // off the water; the difference form of the surface particles is exact for the linear field.
+  const double diff = wall_corner_gradient_error(true, 0.5, true), min = wall_corner_gradient_error(true, 0.5, false);
+  std::printf("hydrostatic surface value at a wall corner: |grad P - rho g| / rho g = %.3g (difference form), "
+              "%.3g (min form)\n", diff, min);
+  EXPECT_LT(diff, 1e-10);
+  EXPECT_GT(min, 0.05);
 }

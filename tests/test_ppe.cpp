@@ -1,6 +1,7 @@
 /// PPE at 1, 2 and 4 ranks: the assembled MATMPIAIJ is symmetric and the solve converges.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <sstream>
@@ -118,4 +119,47 @@ TEST(Ppe, KspReusedAcrossSteps) {
   for (int k = 0; k < 3; ++k) sim.advance();
   EXPECT_EQ(sim.pressure_solver().ksp(), first);
   EXPECT_GT(sim.last_ppe().reason, 0);
+}
+
+namespace {
+
+/// Largest |P - rho g (H - z)| / (rho g H) over the fluid after the first step of the periodic
+/// 3D layer at rest (hydrostatic_3d.yaml, H = 0.1 m, no side walls), with the PND term off
+/// (ppe.gamma=0): the PPE's source is then 0 and its Dirichlet values hydrostatic, so its
+/// solution is the hydrostatic field wherever the discrete Laplacian of that field is 0.
+double layer_pressure_error(const std::string& laplacian_reference, PetscInt* iterations) {
+  PetscOptionsSetValue(nullptr, "-pressure_ksp_rtol", "1e-12");
+  const CaseParams p = small_case("hydrostatic_3d.yaml", {"geometry.periodic=[x, y]", "ppe.gamma=0",
+                                                          "ppe.laplacian_reference=" + laplacian_reference});
+  std::ostringstream log;
+  Simulation sim(PETSC_COMM_WORLD, p, log);
+  std::map<int64_t, double> z0;
+  const Particles& P = sim.particles();
+  for (std::size_t i = 0; i < P.n_owned; ++i) z0[P.id[i]] = P.position[i][2];
+  sim.advance();
+  PetscOptionsClearValue(nullptr, "-pressure_ksp_rtol");
+  *iterations = sim.last_ppe().iterations;
+  const double rho_g = p.rho * 9.81, H = 0.1;
+  double err = 0;
+  for (std::size_t i = 0; i < P.n_owned; ++i)
+    if (P.kind[i] == kFluid) err = std::max(err, std::abs(P.pressure[i] - rho_g * (H - z0.at(P.id[i]))) / (rho_g * H));
+  MPI_Allreduce(MPI_IN_PLACE, &err, 1, MPI_DOUBLE, MPI_MAX, PETSC_COMM_WORLD);
+  return err;
+}
+
+}  // namespace
+
+TEST(Ppe, HydrostaticLaplacianReferenceKeepsALayerHydrostatic) {
+  // ppe.laplacian_reference: hydrostatic (docs/numerics.md, "Surface level"). Next to the free
+  // surface the stencil is cut and Eq 8 of the linear field rho g (H - z) is not 0, so the PPE
+  // moves the pressure off it (measured 4.4% of rho g H, the second row raised); acting on
+  // P - rho g.r, the Laplacian of the hydrostatic field is 0 on any stencil, and the initial
+  // (hydrostatic) pressure is already the discrete solution: 0 iterations, error at round-off.
+  PetscInt it_ref = 0, it_plain = 0;
+  const double with = layer_pressure_error("hydrostatic", &it_ref);
+  const double without = layer_pressure_error("pressure", &it_plain);
+  EXPECT_LT(with, 1e-10);
+  EXPECT_EQ(it_ref, 0);
+  EXPECT_GT(without, 0.01);
+  EXPECT_GT(it_plain, 0);
 }

@@ -9,8 +9,9 @@
 # Coarse: multi.yaml at twice the spacings, 0.01 / 0.02 / 0.04 m, for quick checks (first
 # match wins, faces on the 0.04 lattice):
 #   fine 0.01:    x 0.40-0.60, z 0.20-0.92 (the cylinder's path and the splash);
-#   medium 0.02: x 0.20-0.80, z 0.12-0.92;
-#   coarse 0.04:  the rest.
+#   medium 0.02: x 0.00-1.00, z 0.12-0.92 (the whole free surface: 0.3 m is on the 0.02
+#                 lattice, not on the 0.04 one, whose top particles would stick out 0.02 m);
+#   coarse 0.04:  the rest, below z = 0.12.
 #   scripts/validate_water_entry cases/water_entry_3d/coarse.yaml
 dimension: 3
 fluid:
@@ -22,7 +23,7 @@ particles:
 resolution:
   zones:
     - {min: [0.40, 0.0, 0.20], max: [0.60, 0.12, 0.92], spacing: 0.01}
-    - {min: [0.20, 0.0, 0.12], max: [0.80, 0.12, 0.92], spacing: 0.02}
+    - {min: [0.0, 0.0, 0.12], max: [1.0, 0.12, 0.92], spacing: 0.02}
 geometry:
   tank: {min: [0.0, 0.0, 0.0], max: [1.0, 0.12, 0.6]}
   fluid:

@@ -18,4 +18,11 @@ Particles generate_particles(const CaseParams& p);
 /// visits them all (the work per cell, the body particles).
 Particles generate_particles(const CaseParams& p, const ParticleFilter& store);
 
+/// Fluid boxes whose top face is not on the lattice of a level that fills their top row: the
+/// top particles of that level reach above the face (by up to L), so its free surface sits
+/// higher than the box says, and higher than that of a level whose lattice has the face
+/// (water then flows from one level to the other, docs/case-reference.md). One message per
+/// box and level, naming the key; empty when every top face is on its levels' lattices.
+std::vector<std::string> surface_offsets(const CaseParams& p);
+
 }  // namespace mrmps
