@@ -13,8 +13,12 @@ Measures, per run:
 - water height at the obstacle (x in [0.292, 0.316]): the highest particle of that component
   above the obstacle, at 0.2 s and 0.3 s;
 - CPU time: the solver's `CPU time:` line (user + system of all ranks, core-seconds), and
-  relative to Uni-Fine; wall time x ranks is in the table too.
+  relative to Uni-Fine; wall time x ranks is in the table too;
+- the front at every output from 0.05 s to 0.3 s, and its RMS and largest difference from
+  Uni-Fine's over that window, printed under the table: after 0.15 s the front is the tip of
+  the jet thrown over the obstacle, and a single time can catch a crossing of two curves.
 Writes DOCS/dambreak_obstacle_2d_snapshots.png (pressure, sizes to scale, 0.2 s and 0.3 s),
+DOCS/dambreak_obstacle_2d_front.png (front against time, and its difference from Uni-Fine),
 DOCS/dambreak_obstacle_2d_sizes.png (initial sizes of Multi, as the paper's Fig. 3) and
 DOCS/dambreak_obstacle_2d_table.md, and prints the table.
 """
@@ -89,6 +93,20 @@ def measures(outdir):
         over = b[(x[b, 0] >= OBSTACLE[0]) & (x[b, 0] <= OBSTACLE[1])]
         m[f"height_{t}"] = x[over, 1].max() if len(over) else float("nan")
     return m
+
+
+def front_history(outdir, t0=0.05, t1=0.3):
+    """(times, front x) of every output in [t0, t1], the front as in measures()."""
+    out = []
+    for f in sorted(glob.glob(os.path.join(outdir, "fields", "[0-9]*.h5"))):
+        with h5py.File(f, "r") as h:
+            t = float(h.attrs["time"])
+            if not t0 - 1e-9 <= t <= t1 + 1e-9:
+                continue
+            fl = h["kind"][:] == 0
+            x, s = h["position"][:][fl][:, :2], h["size"][:][fl]
+        out.append((t, x[bulk(x, s), 0].max()))
+    return np.array(out).reshape(-1, 2)
 
 
 def cpu_seconds(runs, case):
@@ -177,11 +195,38 @@ def main():
                      f"{m['height_0.2']:.4f} | {m['height_0.3']:.4f} | {cost['wall'] * cost['ranks']:.0f} |" if cost else
                      f"| {lab} | ? | ? | ? | | {m['front_0.1']:.4f} | {m['front_0.2']:.4f}{fr} | "
                      f"{m['height_0.2']:.4f} | {m['height_0.3']:.4f} | |")
-    table = "\n".join(lines)
+    # The front over the whole run, against Uni-Fine at the same output times.
+    hist = {c: front_history(os.path.join(a.runs, c)) for c, _ in present}
+    notes = []
+    if "uni_fine" in hist and len(hist["uni_fine"]):
+        tf, xf = hist["uni_fine"].T
+        fig, (ax, ad) = plt.subplots(2, 1, figsize=(6, 5.5), sharex=True)
+        for c, lab in present:
+            t, x = hist[c].T
+            ax.plot(t, x, "o-" if c != "uni_fine" else "k-", ms=3, label=lab)
+            if c == "uni_fine":
+                continue
+            ref_x = np.interp(t, tf, xf)
+            rel = 100 * (x / ref_x - 1)
+            ad.plot(t, rel, "o-", ms=3, label=lab)
+            notes.append(f"{lab}: front against Uni-Fine at {len(t)} outputs, {t[0]:.2f}-{t[-1]:.2f} s: "
+                         f"RMS {np.sqrt(np.mean(rel ** 2)):.1f}%, largest {np.abs(rel).max():.1f}%")
+        ax.axhline(OBSTACLE[0], color="grey", lw=0.8, ls=":")
+        ax.set_ylabel("front x (m)")
+        ax.legend(fontsize=8)
+        ax.set_title("Surge front (largest x of the connected fluid); dotted: obstacle face", fontsize=9)
+        ad.axhline(0, color="k", lw=0.8)
+        ad.set_ylabel("difference from Uni-Fine (%)")
+        ad.set_xlabel("t (s)")
+        fig.tight_layout()
+        fig.savefig(os.path.join(a.docs, "dambreak_obstacle_2d_front.png"), dpi=130)
+        plt.close(fig)
+    table = "\n".join(lines + [""] + notes)
     print(table)
     with open(os.path.join(a.docs, "dambreak_obstacle_2d_table.md"), "w") as f:
         f.write(table + "\n\nFront differences in brackets: relative to Uni-Fine at 0.1 s and 0.2 s.\n")
-    print(f"figures: {snap}, {os.path.join(a.docs, 'dambreak_obstacle_2d_sizes.png')}")
+    print(f"figures: {snap}, {os.path.join(a.docs, 'dambreak_obstacle_2d_sizes.png')}, "
+          f"{os.path.join(a.docs, 'dambreak_obstacle_2d_front.png')}")
 
 
 if __name__ == "__main__":

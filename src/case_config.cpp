@@ -430,6 +430,9 @@ void read_bodies(Config& c, CaseParams& p) {
     for (int d = 0; d < p.dim; ++d) {
       if (d == p.vertical()) {
         if (b.box.min[d] < p.tank.min[d] - tol) c.fail(path, "the body reaches below the tank floor");
+        if (b.box.max[d] > p.tank.max[d] + p.headroom + tol)
+          c.fail(path, "the body reaches above the domain (tank top + geometry.headroom = " +
+                           num(p.tank.max[d] + p.headroom) + ")");
       } else if (b.box.min[d] < p.tank.min[d] - tol || b.box.max[d] > p.tank.max[d] + tol) {
         c.fail(path, "the body lies outside the tank (tank " + num(p.tank.min[d]) + " .. " + num(p.tank.max[d]) +
                          " along axis " + std::to_string(d) + ")");
@@ -492,6 +495,8 @@ CaseParams read_case(const std::string& file, const std::vector<std::string>& ov
   p.tank = read_box(c, "geometry.tank", D);
   p.wall_layers = c.get_int("geometry.tank.layers", 3);
   if (p.wall_layers < 1) c.fail("geometry.tank.layers", "must be at least 1");
+  p.headroom = c.get_double("geometry.headroom", p.tank.max[p.vertical()] - p.tank.min[p.vertical()]);
+  require_positive(c, "geometry.headroom", p.headroom);
   // geometry.periodic: horizontal axes whose two tank faces are one (no walls there): a slice
   // of a wide tank without side walls (docs/numerics.md, "Periodic axes").
   for (std::size_t k = 0, np = c.count("geometry.periodic"); k < np; ++k) {

@@ -174,7 +174,7 @@ Particles generate_particles(const CaseParams& p, const ParticleFilter& store) {
   // Rigid bodies (body.cpp) on each level's lattice, at the points the level owns, in the
   // tank and the headroom above it.
   Box region = p.tank;
-  region.max[p.vertical()] += p.tank.max[p.vertical()] - p.tank.min[p.vertical()];
+  region.max[p.vertical()] += p.headroom;
   for (const auto& lat : lattices)
     for (const auto& body : p.bodies)
       append_body_particles(body, p.dim, p.tank.min, lat.L, p.wall_layers, region, P, next_id,

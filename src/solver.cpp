@@ -38,7 +38,7 @@ CellGrid case_cell_grid(const CaseParams& p) {
     const double pad_d = p.periodic[d] ? std::max(pad, g.h + p.coarsest()) : pad;
     const double lo = p.tank.min[d] - pad_d;
     double hi = p.tank.max[d] + pad_d;
-    if (d == p.vertical()) hi = p.tank.max[d] + (p.tank.max[d] - p.tank.min[d]);  // splash headroom
+    if (d == p.vertical()) hi = p.tank.max[d] + p.headroom;  // splash headroom (geometry.headroom)
     g.origin[d] = lo;
     g.n[d] = std::max<long>(1, static_cast<long>(std::ceil((hi - lo) / g.h)));
   }

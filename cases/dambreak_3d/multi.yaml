@@ -34,6 +34,7 @@ resolution:
 geometry:
   tank: {min: [0.0, 0.0, 0.0], max: [3.2, 0.16, 0.96]}
   periodic: [y]
+  headroom: 1.92   # two tank heights: the run-up jet on the far wall throws droplets above 1.9 m
   fluid:
     - {min: [0.0, 0.0, 0.0], max: [1.2, 0.16, 0.6]}
 probes:

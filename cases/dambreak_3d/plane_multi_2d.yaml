@@ -20,6 +20,7 @@ resolution:
     - {min: [0.0, 0.0], max: [3.2, 0.24], spacing: 0.02}
 geometry:
   tank: {min: [0.0, 0.0], max: [3.2, 0.96]}
+  headroom: 1.92   # the run-up jet on the far wall throws droplets above 1.9 m (session 10)
   fluid:
     - {min: [0.0, 0.0], max: [1.2, 0.6]}
 probes:
