@@ -146,7 +146,8 @@ void pressure_gradient(const MpsModel& m, const Particles& P, const NeighborList
     // hydrostatic) takes the difference form: the min form's (P_i - P^_i) sum w would push it
     // off the water by the half-layer pressure wherever a neighbour is lower, a wall beside it
     // or a dry wall (docs/numerics.md, "Surface level"). With P_i = 0 and P >= 0 the two agree.
-    const bool difference = m.gradient_form == GradientForm::kDifference || (m.surface_difference && P.free_surface[i]);
+    const bool difference =
+        m.gradient_form == GradientForm::kDifference || (m.surface_difference && P.free_surface[i]);
     const double k = m.gradient_form == GradientForm::kSymmetric ? p[i] : difference ? -p[i] : -p_hat;
     Vec3 s = s_p + k * s_1;
     Eigen::Matrix3d C = Eigen::Matrix3d::Identity();

@@ -269,8 +269,8 @@ void PressureSolver::assemble(const MpsModel& m, const PpeSettings& s, const Par
   // same reference as the gradient's), which adds sum_j a_ij rho g.(r_i - r_j) to the known
   // side: 0 on a full symmetric stencil, where the Laplacian of a linear field vanishes, but
   // not next to the free surface, where the stencil is cut and the Laplacian of P's hydrostatic
-  // part is not 0. There it raised the second row by 0.05 rho g l0 in the first steps, and the surface
-  // row climbed until 0.2 l0 above its place in a 3D tank (docs/numerics.md, "Surface level").
+  // part is not 0. There it raised the second row by 0.05 rho g l0 in the first steps, and the
+  // surface row climbed until 0.2 l0 above its place in a 3D tank (docs/numerics.md, "Surface level").
   for (PetscInt k = 0; k < n_local_; ++k) {
     const std::size_t i = row_particle_[k];
     const double Li = P.size[i], scale = row_scale(m, Li);

@@ -348,7 +348,8 @@ int Simulation::run() {
          << std::flush;
   if (rank_ == 0 && !restart_note_.empty()) log_ << restart_note_ << std::flush;
   if (rank_ == 0)
-    for (const std::string& w : surface_offsets(p_)) log_ << "warning: case file '" << p_.case_file << "': " << w << "\n";
+    for (const std::string& w : surface_offsets(p_))
+      log_ << "warning: case file '" << p_.case_file << "': " << w << "\n";
   checkpoints_.start(t_, wall_start_);
   int status = 0;
   try {

@@ -77,8 +77,10 @@ mrmps_run(run_dambreak_2d 2 dambreak_2d.yaml time.end=0.25 output.interval=0.005
 mrmps_check(check_dambreak_2d_front run_dambreak_2d ${CMAKE_SOURCE_DIR}/scripts/dambreak_front.py
             ${RUNS}/run_dambreak_2d --validation ${MRMPS_VALIDATION_DIR} --check 0.05 --check-sets ko96)
 # Energy of the same run (scripts/energy): an inviscid collapse keeps its mechanical energy. Up to
-# t = 0.1 s (T = 1.16, before the front thins to a few particles) it changes by 0.07% here;
-# 0.5% leaves room for the step sequence of other rank counts and machines. Later the default
+# t = 0.1 s (T = 1.16, before the front thins to a few particles) it gained 0.07% with the
+# paper's operators (0.5% was set then, room for the step sequence of other rank counts and
+# machines), 0.42% with session 9's defaults and 0.48% with session 10's (the half-layer
+# surface pressure adds 0.07%): a narrow pass, left at 0.5% (docs/validation.md). Later the default
 # method loses energy at the thin front (3.5% by 0.145 s, docs/validation.md "Energy"), so the
 # check stops there.
 mrmps_check(check_dambreak_2d_energy run_dambreak_2d ${CMAKE_SOURCE_DIR}/scripts/energy

@@ -136,7 +136,7 @@ struct CaseParams {
   double re_lap_factor = 4.0;      ///< kernel.re_lap (re_lap / l0): Laplacian
   Box tank;                        ///< geometry.tank.min/max: inner faces of the walls
   int wall_layers = 3;             ///< geometry.tank.layers (1 wall + dummies)
-  double headroom = 0;             ///< geometry.headroom: the domain above the tank top [m] (default: the tank's height)
+  double headroom = 0;             ///< geometry.headroom: domain above the tank top [m] (default: tank height)
   std::array<bool, 3> periodic{false, false, false};  ///< geometry.periodic: axes without walls, wrapped
   std::vector<Box> fluid;          ///< geometry.fluid[].min/max
   std::vector<Box> obstacles;      ///< geometry.obstacles[].min/max

@@ -23,7 +23,7 @@ struct MpsModel {
   bool gradient_correction = false;  ///< multiply the gradient by [D/n0 sum r r^T W / r^2]^-1
   bool hydrostatic_reference = false;  ///< ppe.gradient_reference: hydrostatic (pressure_gradient)
   bool dry_walls_hydrostatic = false;  ///< ppe.gradient_dry_walls: hydrostatic (pressure_gradient)
-  bool surface_difference = false;  ///< free_surface.pressure: hydrostatic: surface particles' gradient in the difference form
+  bool surface_difference = false;  ///< free_surface.pressure: hydrostatic: difference form on surface particles
   bool dry_walls_air = false;  ///< free_surface.dry_walls: air (surface_vector, Eq 14)
   LatticeConstants at_re;   ///< n0, |F|0 for PND, gradient, divergence, surface
   LatticeConstants at_lap;  ///< n0 and lambda0/l0^2 for the Laplacian
