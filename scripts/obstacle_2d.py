@@ -89,10 +89,15 @@ def measures(outdir):
         fl = fr["kind"] == 0
         x, s = fr["position"][fl][:, :2], fr["size"][fl]
         b = bulk(x, s)
-        m[f"front_{t}"] = x[b, 0].max()
+        m[f"front_{t}"] = front(x, b)
         over = b[(x[b, 0] >= OBSTACLE[0]) & (x[b, 0] <= OBSTACLE[1])]
         m[f"height_{t}"] = x[over, 1].max() if len(over) else float("nan")
     return m
+
+
+def front(x, b):
+    """Surge front: the largest x of the bulk b (indices from bulk())."""
+    return x[b, 0].max()
 
 
 def front_history(outdir, t0=0.05, t1=0.3):
@@ -105,7 +110,7 @@ def front_history(outdir, t0=0.05, t1=0.3):
                 continue
             fl = h["kind"][:] == 0
             x, s = h["position"][:][fl][:, :2], h["size"][:][fl]
-        out.append((t, x[bulk(x, s), 0].max()))
+        out.append((t, front(x, bulk(x, s))))
     return np.array(out).reshape(-1, 2)
 
 
