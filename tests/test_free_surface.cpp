@@ -101,6 +101,7 @@ EdgeCorner edge_corner(bool dry_walls_air) {
   c.surface_dry_walls_air = dry_walls_air;
   const MpsModel m = MpsModel::from_case(c);
   const int n = 10, surface = 6, top = surface + 4;
+  const double zs = (surface + 0.5) * l0;  // the water's surface, half a layer above the top row
   Particles P;
   int64_t id = 0;
   std::size_t corner = 0;
@@ -111,7 +112,6 @@ EdgeCorner edge_corner(bool dry_walls_air) {
         const int32_t kind = layer >= 2 ? kDummy : layer == 1 ? kWall : kFluid;
         if (kind == kFluid && k > surface) continue;  // air above the water
         const Vec3 x(i * l0, j * l0, k * l0);
-        const double zs = (surface + 0.5) * l0;  // the water's surface, half a layer above the top row
         if (kind == kFluid && i == 3 && j == 3 && k == surface) corner = P.size_all();
         P.push_back(x, Vec3::Zero(), std::max(0.0, rho * g * (zs - x[2])), kind, l0, id++);
       }
