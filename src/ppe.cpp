@@ -28,7 +28,24 @@ const char* const kHypreDefaults[][2] = {{"-pressure_pc_hypre_boomeramg_coarsen_
                                          {"-pressure_pc_hypre_boomeramg_agg_nl", "1"},
                                          {"-pressure_pc_hypre_boomeramg_interp_type", "ext+i"},
                                          {"-pressure_pc_hypre_boomeramg_P_max", "4"},
-                                         {"-pressure_pc_hypre_boomeramg_strong_threshold", "0.5"}};
+                                         {"-pressure_pc_hypre_boomeramg_strong_threshold", "0.5"},
+                                         // One forward Gauss-Seidel sweep down the V-cycle and one
+                                         // backward sweep up it (still a symmetric preconditioner
+                                         // for CG), not PETSc's symmetric sweep both ways: half the
+                                         // smoothing for 3% more iterations (docs/performance.md,
+                                         // "Session 11").
+                                         {"-pressure_pc_hypre_boomeramg_relax_type_down", "SOR/Jacobi"},
+                                         {"-pressure_pc_hypre_boomeramg_relax_type_up", "backward-SOR/Jacobi"}};
+
+/// A user's relax_type_all must not be overridden by the down / up defaults (PETSc reads them
+/// after it).
+static bool overridden_by_user(const char* name) {
+  const std::string n = name;
+  if (n.find("_relax_type_down") == std::string::npos && n.find("_relax_type_up") == std::string::npos) return false;
+  PetscBool all = PETSC_FALSE;
+  check(PetscOptionsHasName(nullptr, nullptr, "-pressure_pc_hypre_boomeramg_relax_type_all", &all), "PetscOptionsHasName");
+  return all;
+}
 
 /// Insert the BoomerAMG defaults the user did not set; returns the names inserted.
 static std::vector<std::string> insert_hypre_defaults() {
@@ -36,7 +53,7 @@ static std::vector<std::string> insert_hypre_defaults() {
   for (const auto& kv : kHypreDefaults) {
     PetscBool set = PETSC_FALSE;
     check(PetscOptionsHasName(nullptr, nullptr, kv[0], &set), "PetscOptionsHasName");
-    if (set) continue;
+    if (set || overridden_by_user(kv[0])) continue;
     check(PetscOptionsSetValue(nullptr, kv[0], kv[1]), "PetscOptionsSetValue");
     inserted.push_back(kv[0] + 1);
   }

@@ -17,6 +17,37 @@ CaseParams small_case(const std::string& name, std::vector<std::string> extra) {
   return read_case(std::string(MRMPS_CASES) + "/" + name, extra);
 }
 
+/// CG needs a symmetric preconditioner M: v.(M u) = u.(M v) for any u, v. BoomerAMG's V-cycle
+/// is symmetric when the sweep up the cycle is the adjoint of the sweep down it (mrmps' default:
+/// forward Gauss-Seidel down, backward up). Measured: 2e-16 to 6e-16 relative at 1 to 4 ranks;
+/// checked at 1e-10, while forward sweeps both ways miss it by 1e-3 (measured).
+void expect_symmetric_preconditioner(KSP ksp, Mat A) {
+  PC pc;
+  KSPGetPC(ksp, &pc);
+  Vec u, v, Mu, Mv;
+  MatCreateVecs(A, &u, &v);
+  VecDuplicate(u, &Mu);
+  VecDuplicate(u, &Mv);
+  PetscRandom rnd;
+  PetscRandomCreate(PETSC_COMM_WORLD, &rnd);
+  VecSetRandom(u, rnd);
+  VecSetRandom(v, rnd);
+  ASSERT_EQ(PCApply(pc, u, Mu), 0);
+  ASSERT_EQ(PCApply(pc, v, Mv), 0);
+  PetscScalar vMu, uMv;
+  PetscReal nv, nMu;
+  VecDot(v, Mu, &vMu);
+  VecDot(u, Mv, &uMv);
+  VecNorm(v, NORM_2, &nv);
+  VecNorm(Mu, NORM_2, &nMu);
+  EXPECT_LT(std::abs(vMu - uMv), 1e-10 * nv * nMu) << "v.Mu " << vMu << ", u.Mv " << uMv;
+  PetscRandomDestroy(&rnd);
+  VecDestroy(&u);
+  VecDestroy(&v);
+  VecDestroy(&Mu);
+  VecDestroy(&Mv);
+}
+
 void check_step(const CaseParams& p) {
   std::ostringstream log;
   Simulation sim(PETSC_COMM_WORLD, p, log);
@@ -44,6 +75,7 @@ void check_step(const CaseParams& p) {
   MatGetInfo(A, MAT_GLOBAL_SUM, &ia);
   MatGetInfo(Ap, MAT_GLOBAL_SUM, &ip);
   EXPECT_LT(ip.nz_used, 0.7 * ia.nz_used);
+  expect_symmetric_preconditioner(sim.pressure_solver().ksp(), A);
 }
 
 /// Owned pressures by particle id after `steps` steps.
