@@ -45,9 +45,9 @@ void laplacian(const MpsModel& m, const Particles& P, const NeighborList& nl, co
   out.resize(P.size_all());
   for (std::size_t i = 0; i < P.n_owned; ++i) {
     T s = zero;
-    const double Li = P.size[i];
+    const double Li = P.size[i], same_size = laplacian_same_size(m, Li);
     for_each_neighbor(m, P, nl, i, m.re_lap_factor, [&](int32_t j, const Pair&, double W, double) {
-      s += laplacian_coefficient(m, Li, P.size[j], W) * (phi[j] - phi[i]);
+      s += laplacian_coefficient(m, Li, P.size[j], W, same_size) * (phi[j] - phi[i]);
     });
     out[i] = s;
   }

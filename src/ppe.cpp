@@ -290,13 +290,13 @@ void PressureSolver::assemble(const MpsModel& m, const PpeSettings& s, const Par
   // surface row climbed until 0.2 l0 above its place in a 3D tank (docs/numerics.md, "Surface level").
   for (PetscInt k = 0; k < n_local_; ++k) {
     const std::size_t i = row_particle_[k];
-    const double Li = P.size[i], scale = row_scale(m, Li);
+    const double Li = P.size[i], scale = row_scale(m, Li), same_size = laplacian_same_size(m, Li);
     double diag = 0, pdiag = 0, dirichlet = 0;
     bool interface = false;  // a neighbour of another size: gamma_interface (section 2.2)
     for_each_neighbor(m, P, nl, i, m.re_lap_factor, [&](int32_t j, const Pair& pr, double W, double) {
       interface = interface || P.size[j] != Li;
       if (s.walls_unknown && is_dummy(P.kind[j])) return;  // dummies are not in the PPE
-      const double a = scale * laplacian_coefficient(m, Li, P.size[j], W);
+      const double a = scale * laplacian_coefficient(m, Li, P.size[j], W, same_size);
       const bool pj = sparse_pc && pr.dist < pair_radius(s.preconditioner_radius * Li,
                                                          s.preconditioner_radius * P.size[j]);
       diag += a;

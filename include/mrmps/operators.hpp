@@ -76,10 +76,18 @@ void number_density(const MpsModel& m, const Particles& P, const NeighborList& n
 
 /// Laplacian coefficient of the pair (i, j), Eq 7 / Eq 20 with lambda0 of each level:
 /// <lap phi>_i = sum_j c_ij (phi_j - phi_i).
-inline double laplacian_coefficient(const MpsModel& m, double Li, double Lj, double W) {
-  if (Li == Lj) return 2.0 * m.dim / m.at_lap.n0 * W / m.lambda0(Li);  // Eq 7 (Eq 20, equal sizes)
+/// `same_size` is laplacian_same_size(m, Li), which loops over i's neighbours compute once.
+inline double laplacian_coefficient(const MpsModel& m, double Li, double Lj, double W, double same_size) {
+  if (Li == Lj) return same_size * W;  // Eq 7 (Eq 20, equal sizes)
   return 2.0 * m.dim / m.at_lap.n0 * W *
          laplacian_pair_factor(m.mass(Li), Li, m.lambda0(Li), m.mass(Lj), Lj, m.lambda0(Lj));
+}
+
+/// The factor of W in Eq 7 for a pair of equal sizes L: 2 D / (n0 lambda0(L)).
+inline double laplacian_same_size(const MpsModel& m, double L) { return 2.0 * m.dim / (m.at_lap.n0 * m.lambda0(L)); }
+
+inline double laplacian_coefficient(const MpsModel& m, double Li, double Lj, double W) {
+  return laplacian_coefficient(m, Li, Lj, W, laplacian_same_size(m, Li));
 }
 
 /// <lap V>_i (Eqs 7, 20) of a vector field for every owned particle.
