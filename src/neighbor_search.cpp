@@ -1,8 +1,8 @@
 /// @file neighbor_search.cpp
 /// Cell-list neighbour search with one bucket list per resolution level (method notes 6):
-/// cells have the side of the finest pair radius, and particle i looks at level b only
+/// cells have half the side of the finest pair radius, and particle i looks at level b only
 /// within the reach of the pair radius (Eqs 16-17) of its own level and b. A fine particle
-/// therefore visits the 3^D fine cells for fine neighbours, and a few more cells for the
+/// therefore visits the 5^D fine cells for fine neighbours, and a few more cells for the
 /// sparse coarse ones, instead of the coarsest radius for all.
 #include "mrmps/neighbor_search.hpp"
 

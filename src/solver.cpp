@@ -76,7 +76,10 @@ Simulation::Simulation(MPI_Comm comm, const CaseParams& p, std::ostream& log)
 
   timers_.enter(kOther);
   const CellGrid grid = case_cell_grid(p);
-  search_grid_ = search_grid(grid, model_.re_lap(l_min_));
+  // Cells of half the finest pair radius: a particle scans 5^D cells instead of 3^D, 0.69
+  // (2D) / 0.58 (3D) of the area. Candidates visited per particle: 121 -> 86 (2D dam break),
+  // 387 -> 252 (3D); the search 31% / 13% faster (docs/performance.md, "Session 11").
+  search_grid_ = search_grid(grid, model_.re_lap(l_min_) / 2.0);
   std::vector<double> balance_history;
   if (p.restart.empty()) initial_state(grid);
   else balance_history = restore(grid);  // src/solver_checkpoint.cpp

@@ -71,7 +71,7 @@ class Domain {
   /// every loop.
   void sort_by_cell(Particles& P) const;
   /// The grid sort_by_cell orders by (default: the partition's grid). The solver gives the
-  /// neighbour search's grid, whose cells are the finest pair radius: the search then finds
+  /// neighbour search's grid, whose cells are half the finest pair radius: the search then finds
   /// candidates in index order, and fine particles of one search cell sit together (with
   /// several sizes the partition's cells are the coarsest pair radius).
   void set_order_grid(const CellGrid& g) { order_grid_ = g; }

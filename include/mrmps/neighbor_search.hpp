@@ -45,7 +45,7 @@ struct NeighborList {
 /// Build neighbour lists of the owned particles: every j != i with |r_j - r_i| < the pair
 /// radius of (i, j) for `radius_factor` (the largest radius used: re_lap), sorted by index.
 /// Any cell side works: each pair of levels scans the cells its pair radius reaches, so a
-/// grid with the finest pair radius as side keeps fine particles off the coarse radius.
+/// grid with half the finest pair radius as side keeps fine particles off the coarse radius.
 /// With near_factor > 0 (at most radius_factor), also the near list of that factor.
 void build_neighbor_list(const Particles& P, const CellGrid& grid, double radius_factor,
                          NeighborList& out, double near_factor = 0);

@@ -30,7 +30,7 @@ namespace mrmps {
 /// Background cell grid of a case: covers the tank with its wall layers, and headroom
 /// of one tank height above it; cells are as large as the largest pair radius.
 CellGrid case_cell_grid(const CaseParams& p);
-/// The grid of the neighbour search: the domain grid's extent with cells of side h (the
+/// The grid of the neighbour search: the domain grid's extent with cells of side h (half the
 /// finest pair radius), so fine particles do not scan the coarse radius.
 CellGrid search_grid(const CellGrid& domain_grid, double h);
 
