@@ -77,13 +77,15 @@ void build_neighbor_list(const Particles& P, const CellGrid& grid, double radius
     out.near_offset.clear();
     out.near_index.clear();
   }
-  std::vector<int32_t> found, found_near;
+  // Candidates are written unconditionally and kept by advancing the count by the test's
+  // outcome: no branch on a test that passes a third of the time (mispredicted branches were
+  // most of the search's cost; docs/performance.md, "Session 11").
+  std::vector<int32_t> found(64), found_near(64);
   std::size_t visited = 0;
   const int dz = grid.dim == 3 ? 1 : 0;
   for (std::size_t i = 0; i < n; ++i) {
-    found.clear();
-    found_near.clear();
-    const Vec3 xi = P.position[i];  // local copies: push_back may alias, as far as the compiler knows
+    std::size_t n_found = 0, n_near = 0;
+    const Vec3 xi = P.position[i];  // a local copy: the stores below may alias, as far as the compiler knows
     const double re_i = radius_factor * P.size[i];
     const auto ci = grid.coords(cell[i]);
     for (long b = 0; b < nlev; ++b) {
@@ -92,6 +94,7 @@ void build_neighbor_list(const Particles& P, const CellGrid& grid, double radius
       // The same expression as for_each_neighbor's cut at near_factor, so the near list holds
       // exactly the pairs that pass it.
       const double rn = pair_radius(out.near_factor * P.size[i], out.near_factor * levels[b]);
+      const double re2 = re * re, rn2 = rn * rn;  // rn <= re: near_factor <= radius_factor
       std::array<long, 3> lo, hi;
       for (int d = 0; d < 3; ++d) {
         const long r = d < 2 || dz ? R : 0;
@@ -101,14 +104,18 @@ void build_neighbor_list(const Particles& P, const CellGrid& grid, double radius
       for (long z = lo[2]; z <= hi[2]; ++z)
         for (long y = lo[1]; y <= hi[1]; ++y) {
           const long row = b * nc + grid.index({lo[0], y, z});
-          for (std::size_t k = start[row]; k < start[row + hi[0] - lo[0] + 1]; ++k) {
+          const std::size_t k0 = start[row], k1 = start[row + hi[0] - lo[0] + 1];
+          visited += k1 - k0;
+          if (found.size() < n_found + (k1 - k0)) found.resize(2 * (n_found + (k1 - k0)));
+          if (found_near.size() < n_near + (k1 - k0)) found_near.resize(2 * (n_near + (k1 - k0)));
+          for (std::size_t k = k0; k < k1; ++k) {
             const int32_t j = bucket[k];
-            ++visited;
-            if (static_cast<std::size_t>(j) == i) continue;
             const double d2 = (P.position[j] - xi).squaredNorm();
-            if (d2 >= re * re) continue;
-            found.push_back(j);
-            if (with_near && d2 < rn * rn) found_near.push_back(j);
+            const bool other = static_cast<std::size_t>(j) != i;
+            found[n_found] = j;
+            n_found += other & (d2 < re2);
+            found_near[n_near] = j;
+            n_near += with_near & other & (d2 < rn2);
           }
         }
     }
@@ -117,12 +124,14 @@ void build_neighbor_list(const Particles& P, const CellGrid& grid, double radius
     // order, hence every sum over neighbours, is a function of the rank's particle order.
     // Often sorted already: owned particles are sorted by cell and the cells are scanned in
     // index order (1 rank, one level).
-    if (!std::is_sorted(found.begin(), found.end())) std::sort(found.begin(), found.end());
-    out.index.insert(out.index.end(), found.begin(), found.end());
+    const auto found_end = found.begin() + static_cast<std::ptrdiff_t>(n_found);
+    if (!std::is_sorted(found.begin(), found_end)) std::sort(found.begin(), found_end);
+    out.index.insert(out.index.end(), found.begin(), found_end);
     out.offset[i + 1] = out.index.size();
     if (with_near) {
-      if (!std::is_sorted(found_near.begin(), found_near.end())) std::sort(found_near.begin(), found_near.end());
-      out.near_index.insert(out.near_index.end(), found_near.begin(), found_near.end());
+      const auto near_end = found_near.begin() + static_cast<std::ptrdiff_t>(n_near);
+      if (!std::is_sorted(found_near.begin(), near_end)) std::sort(found_near.begin(), near_end);
+      out.near_index.insert(out.near_index.end(), found_near.begin(), near_end);
       out.near_offset[i + 1] = out.near_index.size();
     }
   }
