@@ -78,8 +78,9 @@ void build_neighbor_list(const Particles& P, const CellGrid& grid, double radius
     out.near_index.clear();
   }
   // Candidates are written unconditionally and kept by advancing the count by the test's
-  // outcome: no branch on a test that passes a third of the time (mispredicted branches were
-  // most of the search's cost; docs/performance.md, "Session 11").
+  // outcome: no branch on a test that passes a third to a half of the time. The search got 19%
+  // faster in 3D and 46% over a whole 2D dam break, but 20% slower over the first 2D steps,
+  // while the lattice's regular pattern is easy to predict (docs/performance.md, "Session 11").
   std::vector<int32_t> found(64), found_near(64);
   std::size_t visited = 0;
   const int dz = grid.dim == 3 ? 1 : 0;

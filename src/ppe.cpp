@@ -41,9 +41,12 @@ const char* const kHypreDefaults[][2] = {{"-pressure_pc_hypre_boomeramg_coarsen_
 /// after it).
 static bool overridden_by_user(const char* name) {
   const std::string n = name;
-  if (n.find("_relax_type_down") == std::string::npos && n.find("_relax_type_up") == std::string::npos) return false;
+  const bool down_or_up =
+      n.find("_relax_type_down") != std::string::npos || n.find("_relax_type_up") != std::string::npos;
+  if (!down_or_up) return false;
   PetscBool all = PETSC_FALSE;
-  check(PetscOptionsHasName(nullptr, nullptr, "-pressure_pc_hypre_boomeramg_relax_type_all", &all), "PetscOptionsHasName");
+  check(PetscOptionsHasName(nullptr, nullptr, "-pressure_pc_hypre_boomeramg_relax_type_all", &all),
+        "PetscOptionsHasName");
   return all;
 }
 

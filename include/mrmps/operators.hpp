@@ -84,7 +84,9 @@ inline double laplacian_coefficient(const MpsModel& m, double Li, double Lj, dou
 }
 
 /// The factor of W in Eq 7 for a pair of equal sizes L: 2 D / (n0 lambda0(L)).
-inline double laplacian_same_size(const MpsModel& m, double L) { return 2.0 * m.dim / (m.at_lap.n0 * m.lambda0(L)); }
+inline double laplacian_same_size(const MpsModel& m, double L) {
+  return 2.0 * m.dim / (m.at_lap.n0 * m.lambda0(L));
+}
 
 inline double laplacian_coefficient(const MpsModel& m, double Li, double Lj, double W) {
   return laplacian_coefficient(m, Li, Lj, W, laplacian_same_size(m, Li));
