@@ -3,6 +3,7 @@
 
 The solver prints (src/solver.cpp Simulation::summary, src/timers.cpp PhaseTimers::report):
   mrmps 0.1.0: case C, 2D, 13304 particles on 2 rank(s), l0 0.002 m, ...
+  particles by kind: 10658 fluid, 878 wall layer, 1768 dummy   (since session 11)
   Wall time per phase over 2 rank(s), 40 steps:  (then one row per phase: min/avg/max [s], share, avg ms/step)
   steps 40, simulated ... s, wall 3.21 s
   particle-steps per second per core: ...
@@ -43,6 +44,7 @@ def parse_log(path):
         raise ValueError(f"{path}: no mrmps summary (did the run fail? see the log)")
     r = {"log": path, "case": head.group(1), "dim": int(head.group(2)), "particles": int(head.group(3)),
          "ranks": int(head.group(4)), "l0": float(head.group(5)), "steps": steps,
+         "fluid": _find(r"^particles by kind: (\d+) fluid", text, int),
          "wall_s": _find(r"^steps \d+, simulated \S+ s, wall " + NUM + " s", text),
          "rate": _find(r"particle-steps per second per core: " + NUM, text),
          "ppe_it": _find(r"PPE iterations per step: " + NUM, text),

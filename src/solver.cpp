@@ -188,6 +188,16 @@ void Simulation::extrapolate_wall_pressures() {
   dom_->exchange(P_.pressure);
 }
 
+std::string Simulation::kind_counts() const {
+  // fluid, wall layer (walls and body surfaces), dummy (walls' and bodies' inner layers)
+  long long n[3] = {0, 0, 0};
+  for (std::size_t i = 0; i < P_.n_owned; ++i)
+    ++n[P_.kind[i] == kFluid ? 0 : is_wall_layer(P_.kind[i]) ? 1 : 2];
+  MPI_Allreduce(MPI_IN_PLACE, n, 3, MPI_LONG_LONG, MPI_SUM, comm_);
+  return std::to_string(n[0]) + " fluid, " + std::to_string(n[1]) + " wall layer, " + std::to_string(n[2]) +
+         " dummy";
+}
+
 long long Simulation::global_count() const {
   long long n = static_cast<long long>(P_.n_owned), total = 0;
   MPI_Allreduce(&n, &total, 1, MPI_LONG_LONG, MPI_SUM, comm_);
@@ -344,10 +354,12 @@ int Simulation::run() {
   wall_start_ = MPI_Wtime();
   last_progress_ = wall_start_;
   const long long n = global_count();
+  const std::string kinds = kind_counts();  // collective
   if (rank_ == 0)
     log_ << "mrmps " << MRMPS_VERSION << ": case " << p_.case_file << ", " << p_.dim << "D, " << n
          << " particles on " << nranks_ << " rank(s), l0 " << level_list() << " m, n0 " << model_.at_re.n0
          << ", end time " << p_.t_end << " s\n"
+         << "particles by kind: " << kinds << "\n"
          << std::flush;
   if (rank_ == 0 && !restart_note_.empty()) log_ << restart_note_ << std::flush;
   if (rank_ == 0)

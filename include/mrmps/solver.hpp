@@ -61,6 +61,8 @@ class Simulation {
   /// OUTDIR/series.h5 (rank 0, when the case has probes, gauges or bodies; else null).
   SeriesWriter* series_writer() { return writer_.get(); }
   long long global_count() const;
+  /// "F fluid, W wall layer, D dummy" over all ranks (collective).
+  std::string kind_counts() const;
   /// True when run() stopped on a signal (a checkpoint was written).
   bool interrupted() const { return interrupted_; }
 
