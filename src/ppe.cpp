@@ -23,42 +23,40 @@ inline double row_scale(const MpsModel& m, double L) { return m.mass(L) / m.rho;
 /// BoomerAMG settings that are mrmps defaults (each overridable on the command line or in the
 /// case file). Measured on the 2D dam break, 13,304 particles, 60 steps, 1 rank
 /// (docs/performance.md): PETSc's defaults 1.36e5 particle-steps/s, 4.9 iterations; these
-/// 1.91e5 particle-steps/s, 6.9 iterations.
-const char* const kHypreDefaults[][2] = {{"-pressure_pc_hypre_boomeramg_coarsen_type", "HMIS"},
-                                         {"-pressure_pc_hypre_boomeramg_agg_nl", "1"},
-                                         {"-pressure_pc_hypre_boomeramg_interp_type", "ext+i"},
-                                         {"-pressure_pc_hypre_boomeramg_P_max", "4"},
-                                         {"-pressure_pc_hypre_boomeramg_strong_threshold", "0.5"},
-                                         // One forward Gauss-Seidel sweep down the V-cycle and one
-                                         // backward sweep up it (still a symmetric preconditioner
-                                         // for CG), not PETSc's symmetric sweep both ways: half the
-                                         // smoothing for 3% more iterations (docs/performance.md,
-                                         // "Session 11").
-                                         {"-pressure_pc_hypre_boomeramg_relax_type_down", "SOR/Jacobi"},
-                                         {"-pressure_pc_hypre_boomeramg_relax_type_up", "backward-SOR/Jacobi"}};
+/// 1.91e5 particle-steps/s, 6.9 iterations. A default is also left out when the user set the
+/// option of its third column, which PETSc reads before it and which it would override.
+struct HypreDefault {
+  const char* name;
+  const char* value;
+  const char* unless = nullptr;
+};
+constexpr const char* kRelaxAll = "-pressure_pc_hypre_boomeramg_relax_type_all";
+const HypreDefault kHypreDefaults[] = {
+    {"-pressure_pc_hypre_boomeramg_coarsen_type", "HMIS"},
+    {"-pressure_pc_hypre_boomeramg_agg_nl", "1"},
+    {"-pressure_pc_hypre_boomeramg_interp_type", "ext+i"},
+    {"-pressure_pc_hypre_boomeramg_P_max", "4"},
+    {"-pressure_pc_hypre_boomeramg_strong_threshold", "0.5"},
+    // One forward Gauss-Seidel sweep down the V-cycle and one backward sweep up it (still a
+    // symmetric preconditioner for CG), not PETSc's symmetric sweep both ways: half the
+    // smoothing for 3% more iterations (docs/performance.md, "Session 11").
+    {"-pressure_pc_hypre_boomeramg_relax_type_down", "SOR/Jacobi", kRelaxAll},
+    {"-pressure_pc_hypre_boomeramg_relax_type_up", "backward-SOR/Jacobi", kRelaxAll}};
 
-/// A user's relax_type_all must not be overridden by the down / up defaults (PETSc reads them
-/// after it).
-static bool overridden_by_user(const char* name) {
-  const std::string n = name;
-  const bool down_or_up =
-      n.find("_relax_type_down") != std::string::npos || n.find("_relax_type_up") != std::string::npos;
-  if (!down_or_up) return false;
-  PetscBool all = PETSC_FALSE;
-  check(PetscOptionsHasName(nullptr, nullptr, "-pressure_pc_hypre_boomeramg_relax_type_all", &all),
-        "PetscOptionsHasName");
-  return all;
+/// True when the options database has `name`.
+static bool option_set(const char* name) {
+  PetscBool set = PETSC_FALSE;
+  check(PetscOptionsHasName(nullptr, nullptr, name, &set), "PetscOptionsHasName");
+  return set;
 }
 
 /// Insert the BoomerAMG defaults the user did not set; returns the names inserted.
 static std::vector<std::string> insert_hypre_defaults() {
   std::vector<std::string> inserted;
-  for (const auto& kv : kHypreDefaults) {
-    PetscBool set = PETSC_FALSE;
-    check(PetscOptionsHasName(nullptr, nullptr, kv[0], &set), "PetscOptionsHasName");
-    if (set || overridden_by_user(kv[0])) continue;
-    check(PetscOptionsSetValue(nullptr, kv[0], kv[1]), "PetscOptionsSetValue");
-    inserted.push_back(kv[0] + 1);
+  for (const HypreDefault& d : kHypreDefaults) {
+    if (option_set(d.name) || (d.unless && option_set(d.unless))) continue;
+    check(PetscOptionsSetValue(nullptr, d.name, d.value), "PetscOptionsSetValue");
+    inserted.push_back(d.name + 1);
   }
   return inserted;
 }
