@@ -27,11 +27,12 @@ MpsModel MpsModel::from_case(const CaseParams& p) {
 }
 
 void number_density(const MpsModel& m, const Particles& P, const NeighborList& nl,
-                    std::vector<double>& n) {
+                    std::vector<double>& n, At at) {
   n.resize(P.size_all());
   for (std::size_t i = 0; i < P.n_owned; ++i) {
     double s = 0;
-    for_each_neighbor(m, P, nl, i, m.re_factor, [&](int32_t, const Pair&, double W, double A) { s += W * A; });
+    if (evaluated_at(at, P, i))
+      for_each_neighbor(m, P, nl, i, m.re_factor, [&](int32_t, const Pair&, double W, double A) { s += W * A; });
     n[i] = s;  // Eq 4 (Eq 19 factor for interface pairs)
   }
 }
@@ -41,10 +42,14 @@ namespace {
 /// <lap phi>_i of Eq 7 / Eq 20 for a field of any value type T (scalar or Vec3).
 template <class T>
 void laplacian(const MpsModel& m, const Particles& P, const NeighborList& nl, const std::vector<T>& phi,
-               std::vector<T>& out, const T& zero) {
+               std::vector<T>& out, const T& zero, At at) {
   out.resize(P.size_all());
   for (std::size_t i = 0; i < P.n_owned; ++i) {
     T s = zero;
+    if (!evaluated_at(at, P, i)) {
+      out[i] = s;
+      continue;
+    }
     const double Li = P.size[i], same_size = laplacian_same_size(m, Li);
     for_each_neighbor(m, P, nl, i, m.re_lap_factor, [&](int32_t j, const Pair&, double W, double) {
       s += laplacian_coefficient(m, Li, P.size[j], W, same_size) * (phi[j] - phi[i]);
@@ -56,24 +61,26 @@ void laplacian(const MpsModel& m, const Particles& P, const NeighborList& nl, co
 }  // namespace
 
 void laplacian_vector(const MpsModel& m, const Particles& P, const NeighborList& nl,
-                      const std::vector<Vec3>& v, std::vector<Vec3>& out) {
-  laplacian<Vec3>(m, P, nl, v, out, Vec3::Zero());
+                      const std::vector<Vec3>& v, std::vector<Vec3>& out, At at) {
+  laplacian<Vec3>(m, P, nl, v, out, Vec3::Zero(), at);
 }
 
 void laplacian_scalar(const MpsModel& m, const Particles& P, const NeighborList& nl,
                       const std::vector<double>& phi, std::vector<double>& out) {
-  laplacian<double>(m, P, nl, phi, out, 0.0);
+  laplacian<double>(m, P, nl, phi, out, 0.0, At::kOwned);
 }
 
 void divergence(const MpsModel& m, const Particles& P, const NeighborList& nl,
-                const std::vector<Vec3>& v, std::vector<double>& out) {
+                const std::vector<Vec3>& v, std::vector<double>& out, At at) {
   out.resize(P.size_all());
   const double c = m.dim / m.at_re.n0;
   for (std::size_t i = 0; i < P.n_owned; ++i) {
     double s = 0;
-    for_each_neighbor(m, P, nl, i, m.re_factor, [&](int32_t j, const Pair& q, double W, double A) {
-      s += (v[j] - v[i]).dot(q.r) / (q.dist * q.dist) * W * A;
-    });
+    if (evaluated_at(at, P, i)) {
+      for_each_neighbor(m, P, nl, i, m.re_factor, [&](int32_t j, const Pair& q, double W, double A) {
+        s += (v[j] - v[i]).dot(q.r) / (q.dist * q.dist) * W * A;
+      });
+    }
     out[i] = c * s;  // Eq 6
   }
 }
@@ -93,7 +100,7 @@ bool dry_wall_replaced(const MpsModel& m, const Particles& P, const std::vector<
 }  // namespace
 
 void pressure_gradient(const MpsModel& m, const Particles& P, const NeighborList& nl,
-                       const std::vector<double>& p_full, std::vector<Vec3>& out, BodyReaction* bodies) {
+                       const std::vector<double>& p_full, std::vector<Vec3>& out, BodyReaction* bodies, At at) {
   out.resize(P.size_all());
   const double c = m.dim / m.at_re.n0;
   // Body terms of particle i, as the sums below: sb_p[b] = sum p_j w_ij, sb_1[b] = sum w_ij.
@@ -110,6 +117,10 @@ void pressure_gradient(const MpsModel& m, const Particles& P, const NeighborList
     for (std::size_t j = 0; j < p_full.size(); ++j) p_dyn[j] = p_full[j] - m.rho * m.gravity.dot(P.position[j]);
   }
   for (std::size_t i = 0; i < P.n_owned; ++i) {
+    if (!evaluated_at(at, P, i)) {
+      out[i] = Vec3::Zero();
+      continue;
+    }
     bool dynamic = m.hydrostatic_reference && !P.free_surface[i];
     if (dynamic && bodies)
       for_each_neighbor(m, P, nl, i, m.re_factor, [&](int32_t j, const Pair&, double, double) {

@@ -245,7 +245,7 @@ void Simulation::advance() {
   const double dt = dt_;
   // 1. Neighbours at r^k, PND <n^k> (Eq 4), free surface (Eqs 14-15).
   refresh_neighbors();
-  number_density(model_, P, nl_, P.number_density);
+  number_density(model_, P, nl_, P.number_density, At::kNotDummy);  // output evaluates all
   detect_free_surface(model_, surface_, P, nl_);
   if (ppe_settings_.surface_hydrostatic) {
     set_surface_pressures(model_, P, nl_);  // Dirichlet values of the PPE rows next to the surface
@@ -254,7 +254,7 @@ void Simulation::advance() {
   }
 
   // 2. Prediction, Eqs 10-11: V* = V^k + dt (nu lap V^k + g), fluid only.
-  laplacian_vector(model_, P, nl_, P.velocity, work3_);
+  laplacian_vector(model_, P, nl_, P.velocity, work3_, At::kFluid);
   for (std::size_t i = 0; i < P.n_owned; ++i)
     if (P.kind[i] == kFluid) P.velocity[i] += dt * (model_.nu * work3_[i] + model_.gravity);
   {
@@ -269,10 +269,13 @@ void Simulation::advance() {
   if (!ppe_settings_.walls_unknown)
     for (std::size_t j = 0; j < P.size_all(); ++j)
       if (is_solid(P.kind[j])) work3_[j] += dt * model_.gravity;
-  divergence(model_, P, nl_, work3_, work1_);
   {
     ScopedPhase s(timers_, kPpeAssembly);
     ppe_.number_unknowns(P, *dom_, ppe_settings_.walls_unknown);
+  }
+  divergence(model_, P, nl_, work3_, work1_, At::kPpeUnknowns);  // read by the rows only
+  {
+    ScopedPhase s(timers_, kPpeAssembly);
     ppe_.assemble(model_, ppe_settings_, P, nl_, work1_, dt);
   }
   {
@@ -288,7 +291,7 @@ void Simulation::advance() {
 
   // 4. Correction, Eqs 12-13: V^{k+1} = V* - dt/rho grad P^{k+1}; r^{k+1} = r^k + dt V^{k+1}.
   // The same gradient gives the reactions on the bodies (Eq 22, body.hpp).
-  pressure_gradient(model_, P, nl_, P.pressure, work3_, bodies_.begin_step(P));
+  pressure_gradient(model_, P, nl_, P.pressure, work3_, bodies_.begin_step(P), At::kFluid);
   for (std::size_t i = 0; i < P.n_owned; ++i)
     if (P.kind[i] == kFluid) P.velocity[i] -= dt / model_.rho * work3_[i];
   if (collision_.enabled) {

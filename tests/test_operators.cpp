@@ -129,6 +129,26 @@ TEST(Operators, PerturbedLatticeErrorIsBounded) {
 
 namespace {
 
+constexpr int kCornerColumns = 12, kCornerRows = 16, kCornerSurfaceRow = 9;
+
+/// 2D water at rest beside a side wall: columns 0-1 dummies, column 2 the wall layer, the fluid
+/// to the right up to row kCornerSurfaceRow (flagged free surface), the wall columns rising 6 l0
+/// above it; P = rho_g (zs - z), clipped at 0 (dry wall).
+Particles wall_corner_water(double l0, double zs, double rho_g) {
+  Particles P;
+  int64_t id = 0;
+  for (int j = 0; j < kCornerRows; ++j)
+    for (int i = 0; i < kCornerColumns; ++i) {
+      const int32_t kind = i < 2 ? kDummy : i == 2 ? kWall : kFluid;
+      if (kind == kFluid && j > kCornerSurfaceRow) continue;  // air above the water
+      const Vec3 x(i * l0, j * l0, 0.0);
+      P.push_back(x, Vec3::Zero(), std::max(0.0, rho_g * (zs - x[1])), kind, l0, id++);
+      if (kind == kFluid && j == kCornerSurfaceRow) P.free_surface.back() = 1;
+    }
+  P.n_owned = P.size_all();
+  return P;
+}
+
 /// Largest |grad P - rho g| / (rho |g|) over the fluid particles next to a side wall in the top
 /// two rows of water at rest: 2D, l0 = 0.01, a wall column (1 wall + 2 dummy layers) that rises
 /// 6 l0 above the water, P = rho |g| (z_s - z) on the water and the wetted wall, 0 on the dry
@@ -144,21 +164,10 @@ double wall_corner_gradient_error(bool dry_walls_hydrostatic, double surface_lay
   m.hydrostatic_reference = true;
   m.dry_walls_hydrostatic = dry_walls_hydrostatic;
   m.surface_difference = surface_difference;
-  const int nx = 12, ny = 16, surface_row = 9;
-  const double zs = (surface_row + surface_layers) * l0;
-  Particles P;
-  int64_t id = 0;
-  for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i) {
-      const int32_t kind = i < 2 ? kDummy : i == 2 ? kWall : kFluid;
-      if (kind == kFluid && j > surface_row) continue;  // air above the water
-      const Vec3 x(i * l0, j * l0, 0.0);
-      P.push_back(x, Vec3::Zero(), std::max(0.0, rho * g * (zs - x[1])), kind, l0, id++);
-      if (kind == kFluid && j == surface_row) P.free_surface.back() = 1;
-    }
-  P.n_owned = P.size_all();
+  const double zs = (kCornerSurfaceRow + surface_layers) * l0;
+  Particles P = wall_corner_water(l0, zs, rho * g);
   NeighborList nl;
-  build_neighbor_list(P, test::grid_for(2, ny, l0, m.re_lap(l0)), m.re_lap_factor, nl);
+  build_neighbor_list(P, test::grid_for(2, kCornerRows, l0, m.re_lap(l0)), m.re_lap_factor, nl);
   std::vector<Vec3> grad;
   pressure_gradient(m, P, nl, P.pressure, grad);
   double err = 0;
@@ -193,4 +202,46 @@ TEST(Operators, SurfaceDifferenceFormHoldsAHydrostaticSurfaceValueAtRest) {
               "%.3g (min form)\n", diff, min);
   EXPECT_LT(diff, 1e-10);
   EXPECT_GT(min, 0.05);
+}
+
+TEST(Operators, EvaluatedOnlyAtTheParticlesOfAt) {
+  // The step evaluates the viscous Laplacian and the pressure gradient at the fluid only, the
+  // divergence at the PPE's rows only and the PND everywhere but at the dummies (operators.hpp, At). There the values must be
+  // bitwise those of the evaluation at every particle, and 0 elsewhere.
+  const double l0 = 0.01, rho = 1000, g = 9.81;
+  MpsModel m = test::model(2, 2.4, 4.0);
+  m.gravity = Vec3(0, -g, 0);
+  m.gradient_correction = true;
+  m.hydrostatic_reference = true;
+  Particles P = wall_corner_water(l0, (kCornerSurfaceRow + 0.5) * l0, rho * g);
+  for (std::size_t i = 0; i < P.n_owned; ++i) {
+    P.velocity[i] = Vec3(std::sin(37.0 * P.position[i][1]), std::cos(23.0 * P.position[i][0]), 0.0);
+    if (P.kind[i] == kFluid && !P.free_surface[i]) P.ppe_row[i] = static_cast<int64_t>(i);  // a row each
+  }
+  NeighborList nl;
+  build_neighbor_list(P, test::grid_for(2, kCornerRows, l0, m.re_lap(l0)), m.re_lap_factor, nl);
+  std::vector<Vec3> lap_all, lap_fluid, grad_all, grad_fluid;
+  std::vector<double> div_all, div_rows, pnd_all, pnd_solid;
+  laplacian_vector(m, P, nl, P.velocity, lap_all);
+  laplacian_vector(m, P, nl, P.velocity, lap_fluid, At::kFluid);
+  pressure_gradient(m, P, nl, P.pressure, grad_all);
+  pressure_gradient(m, P, nl, P.pressure, grad_fluid, nullptr, At::kFluid);
+  divergence(m, P, nl, P.velocity, div_all);
+  divergence(m, P, nl, P.velocity, div_rows, At::kPpeUnknowns);
+  number_density(m, P, nl, pnd_all);
+  number_density(m, P, nl, pnd_solid, At::kNotDummy);
+  int skipped_nonzero = 0, rows = 0;
+  for (std::size_t i = 0; i < P.n_owned; ++i) {
+    const bool fluid = P.kind[i] == kFluid, row = P.ppe_row[i] >= 0;
+    rows += row;
+    EXPECT_EQ(lap_fluid[i], fluid ? lap_all[i] : Vec3::Zero()) << i;
+    EXPECT_EQ(grad_fluid[i], fluid ? grad_all[i] : Vec3::Zero()) << i;
+    EXPECT_EQ(div_rows[i], row ? div_all[i] : 0.0) << i;
+    EXPECT_EQ(pnd_solid[i], is_dummy(P.kind[i]) ? 0.0 : pnd_all[i]) << i;
+    // what the evaluation at every particle spends on the others is not 0
+    skipped_nonzero += !fluid && grad_all[i].norm() > 0 && lap_all[i].norm() > 0;
+    skipped_nonzero += !row && div_all[i] != 0;
+  }
+  EXPECT_GT(rows, 0);
+  EXPECT_GT(skipped_nonzero, 0);
 }

@@ -70,9 +70,25 @@ inline void for_each_neighbor(const MpsModel& m, const Particles& P, const Neigh
   }
 }
 
-/// <n>_i of Eq 4 with the size factor of Eq 19, for every owned particle.
+/// The owned particles an operator is evaluated at; the others get 0. The step evaluates each
+/// operator only where it uses the result: the viscous term and the pressure gradient
+/// (Eqs 10, 12) move the fluid only, the divergence feeds only the PPE's rows (Eq 9), and the
+/// PND only the free-surface rule and the rows, which skip the dummies. The solids, 83% of the
+/// small 3D tank's particles, would otherwise pay for all four. Output evaluates at kOwned.
+enum class At { kOwned, kFluid, kPpeUnknowns, kNotDummy };
+
+inline bool evaluated_at(At at, const Particles& P, std::size_t i) {
+  switch (at) {
+    case At::kFluid: return P.kind[i] == kFluid;
+    case At::kPpeUnknowns: return P.ppe_row[i] >= 0;
+    case At::kNotDummy: return !is_dummy(P.kind[i]);
+    default: return true;
+  }
+}
+
+/// <n>_i of Eq 4 with the size factor of Eq 19, at the owned particles of `at`.
 void number_density(const MpsModel& m, const Particles& P, const NeighborList& nl,
-                    std::vector<double>& n);
+                    std::vector<double>& n, At at = At::kOwned);
 
 /// Laplacian coefficient of the pair (i, j), Eq 7 / Eq 20 with lambda0 of each level:
 /// <lap phi>_i = sum_j c_ij (phi_j - phi_i).
@@ -92,17 +108,18 @@ inline double laplacian_coefficient(const MpsModel& m, double Li, double Lj, dou
   return laplacian_coefficient(m, Li, Lj, W, laplacian_same_size(m, Li));
 }
 
-/// <lap V>_i (Eqs 7, 20) of a vector field for every owned particle.
+/// <lap V>_i (Eqs 7, 20) of a vector field at the owned particles of `at`.
 void laplacian_vector(const MpsModel& m, const Particles& P, const NeighborList& nl,
-                      const std::vector<Vec3>& v, std::vector<Vec3>& out);
+                      const std::vector<Vec3>& v, std::vector<Vec3>& out, At at = At::kOwned);
 
 /// <lap phi>_i (Eqs 7, 20) of a scalar field for every owned particle.
 void laplacian_scalar(const MpsModel& m, const Particles& P, const NeighborList& nl,
                       const std::vector<double>& phi, std::vector<double>& out);
 
-/// <div V>_i of Eq 6 (with Eq 19) for every owned particle.
+/// <div V>_i of Eq 6 (with Eq 19) at the owned particles of `at` (kPpeUnknowns needs
+/// P.ppe_row of this step: PressureSolver::number_unknowns).
 void divergence(const MpsModel& m, const Particles& P, const NeighborList& nl,
-                const std::vector<Vec3>& v, std::vector<double>& out);
+                const std::vector<Vec3>& v, std::vector<double>& out, At at = At::kOwned);
 
 /// Body reactions of Eq 22 in discrete form, filled by pressure_gradient: for every owned
 /// fluid particle i, the terms of its neighbours j with body_of[j] = b >= 0 in (grad P)_i
@@ -117,12 +134,13 @@ struct BodyReaction {
   bool symmetric = true;
 };
 
-/// Conservative pressure gradient of Eq 18 (Eq 5 for equal sizes) for every owned particle;
+/// Conservative pressure gradient of Eq 18 (Eq 5 for equal sizes) at the owned particles of `at`;
 /// with `bodies`, also the body reactions (see BodyReaction). With m.hydrostatic_reference
 /// (ppe.gradient_reference: hydrostatic) the pair terms of interior fluid without a body
 /// neighbour act on P - rho g.r and rho g is added back (needs P.free_surface of the owned).
 void pressure_gradient(const MpsModel& m, const Particles& P, const NeighborList& nl,
-                       const std::vector<double>& p, std::vector<Vec3>& out, BodyReaction* bodies = nullptr);
+                       const std::vector<double>& p, std::vector<Vec3>& out, BodyReaction* bodies = nullptr,
+                       At at = At::kOwned);
 
 /// Viscous reactions on solids (Eqs 7, 20 pair form), for momentum accounting: for every owned
 /// fluid particle i, the terms of its neighbours j with groups.body_of[j] = b >= 0 in
