@@ -25,7 +25,7 @@ int level_of(std::vector<double>& levels, double L) {
 }  // namespace
 
 void build_neighbor_list(const Particles& P, const CellGrid& grid, double radius_factor,
-                         NeighborList& out, double near_factor) {
+                         NeighborList& out, double near_factor, bool dummies_fluid_only) {
   const std::size_t n_all = P.size_all(), n = P.n_owned;
   const long nc = grid.count();
   // Level and cell of every particle (owned and ghost).
@@ -43,10 +43,14 @@ void build_neighbor_list(const Particles& P, const CellGrid& grid, double radius
     if (cell[i] >= 0) ++start[level[i] * nc + cell[i] + 1];
   for (long c = 0; c < nlev * nc; ++c) start[c + 1] += start[c];
   std::vector<int32_t> bucket(start[nlev * nc]);
+  std::vector<uint8_t> has_fluid(dummies_fluid_only ? nlev * nc : 0, 0);  // per (level, cell)
   {
     std::vector<std::size_t> fill(start.begin(), start.end() - 1);
-    for (std::size_t i = 0; i < n_all; ++i)
-      if (cell[i] >= 0) bucket[fill[level[i] * nc + cell[i]]++] = static_cast<int32_t>(i);
+    for (std::size_t i = 0; i < n_all; ++i) {
+      if (cell[i] < 0) continue;
+      bucket[fill[level[i] * nc + cell[i]]++] = static_cast<int32_t>(i);
+      if (dummies_fluid_only && P.kind[i] == kFluid) has_fluid[level[i] * nc + cell[i]] = 1;
+    }
   }
   // Reach in cells of the pair radius of levels (a, b).
   std::vector<long> reach(nlev * nlev);
@@ -88,6 +92,23 @@ void build_neighbor_list(const Particles& P, const CellGrid& grid, double radius
     std::size_t n_found = 0, n_near = 0;
     const Vec3 xi = P.position[i];  // a local copy: the stores below may alias, as far as the compiler knows
     const double re_i = radius_factor * P.size[i];
+    const bool fluid_only = dummies_fluid_only && is_dummy(P.kind[i]);
+    double re2 = 0, rn2 = 0;
+    // Candidates of buckets [k0, k1): kept within the pair radius (and the fluid, for a dummy).
+    auto scan = [&](std::size_t k0, std::size_t k1) {
+      visited += k1 - k0;
+      if (found.size() < n_found + (k1 - k0)) found.resize(2 * (n_found + (k1 - k0)));
+      if (found_near.size() < n_near + (k1 - k0)) found_near.resize(2 * (n_near + (k1 - k0)));
+      for (std::size_t k = k0; k < k1; ++k) {
+        const int32_t j = bucket[k];
+        const double d2 = (P.position[j] - xi).squaredNorm();
+        const bool kept = (static_cast<std::size_t>(j) != i) & (!fluid_only | (P.kind[j] == kFluid));
+        found[n_found] = j;
+        n_found += kept & (d2 < re2);
+        found_near[n_near] = j;
+        n_near += with_near & kept & (d2 < rn2);
+      }
+    };
     const auto ci = grid.coords(cell[i]);
     for (long b = 0; b < nlev; ++b) {
       const long R = reach[level[i] * nlev + b];
@@ -95,7 +116,7 @@ void build_neighbor_list(const Particles& P, const CellGrid& grid, double radius
       // The same expression as for_each_neighbor's cut at near_factor, so the near list holds
       // exactly the pairs that pass it.
       const double rn = pair_radius(out.near_factor * P.size[i], out.near_factor * levels[b]);
-      const double re2 = re * re, rn2 = rn * rn;  // rn <= re: near_factor <= radius_factor
+      re2 = re * re, rn2 = rn * rn;  // rn <= re: near_factor <= radius_factor
       std::array<long, 3> lo, hi;
       for (int d = 0; d < 3; ++d) {
         const long r = d < 2 || dz ? R : 0;
@@ -104,20 +125,13 @@ void build_neighbor_list(const Particles& P, const CellGrid& grid, double radius
       }
       for (long z = lo[2]; z <= hi[2]; ++z)
         for (long y = lo[1]; y <= hi[1]; ++y) {
-          const long row = b * nc + grid.index({lo[0], y, z});
-          const std::size_t k0 = start[row], k1 = start[row + hi[0] - lo[0] + 1];
-          visited += k1 - k0;
-          if (found.size() < n_found + (k1 - k0)) found.resize(2 * (n_found + (k1 - k0)));
-          if (found_near.size() < n_near + (k1 - k0)) found_near.resize(2 * (n_near + (k1 - k0)));
-          for (std::size_t k = k0; k < k1; ++k) {
-            const int32_t j = bucket[k];
-            const double d2 = (P.position[j] - xi).squaredNorm();
-            const bool other = static_cast<std::size_t>(j) != i;
-            found[n_found] = j;
-            n_found += other & (d2 < re2);
-            found_near[n_near] = j;
-            n_near += with_near & other & (d2 < rn2);
+          const long row = b * nc + grid.index({lo[0], y, z}), row_end = row + hi[0] - lo[0] + 1;
+          if (!fluid_only) {
+            scan(start[row], start[row_end]);  // the row's cells are contiguous in the buckets
+            continue;
           }
+          for (long c = row; c < row_end; ++c)
+            if (has_fluid[c]) scan(start[c], start[c + 1]);
         }
     }
     // By local index: owned particles are sorted by cell, so the PPE rows of the owned

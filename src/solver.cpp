@@ -204,9 +204,12 @@ long long Simulation::global_count() const {
   return total;
 }
 
-void Simulation::refresh_neighbors() {
+void Simulation::refresh_neighbors(bool for_step) {
+  // A step reads a dummy's fluid neighbours only, with ppe.walls: extrapolated (operators.hpp,
+  // At; extrapolate_solid_pressure); output and start-up take the full lists.
   ScopedPhase s(timers_, kNeighborSearch);
-  build_neighbor_list(P_, search_grid_, model_.re_lap_factor, nl_, model_.re_factor);
+  build_neighbor_list(P_, search_grid_, model_.re_lap_factor, nl_, model_.re_factor,
+                      for_step && !ppe_settings_.walls_unknown);
 }
 
 double Simulation::next_dt() {
@@ -244,7 +247,7 @@ void Simulation::advance() {
   Particles& P = P_;
   const double dt = dt_;
   // 1. Neighbours at r^k, PND <n^k> (Eq 4), free surface (Eqs 14-15).
-  refresh_neighbors();
+  refresh_neighbors(true);
   number_density(model_, P, nl_, P.number_density, At::kNotDummy);  // output evaluates all
   detect_free_surface(model_, surface_, P, nl_);
   if (ppe_settings_.surface_hydrostatic) {

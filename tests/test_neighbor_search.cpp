@@ -59,6 +59,47 @@ TEST(NeighborSearch, OperatorsGiveTheSameSumsWithTheNearList) {
   for (std::size_t i = 0; i < P.n_owned; ++i) EXPECT_EQ(n_full[i], n_near[i]) << "particle " << i;
 }
 
+TEST(NeighborSearch, DummiesFluidOnlyKeepTheirFluidNeighboursAndNothingElseChanges) {
+  // A perturbed 2D lattice whose left 6 columns are solids (dummies, then a wall column) and
+  // whose top rows are empty of fluid: with dummies_fluid_only a dummy's lists are its full
+  // lists without the solids (order kept), dry dummies' are empty, and every other list is
+  // the full one.
+  const double l0 = 0.01, k = 4.0, k_near = 2.1;
+  Particles P = test::lattice(2, 20, l0, 0.1);
+  for (std::size_t i = 0; i < P.n_owned; ++i) {
+    const double x = P.position[i][0], y = P.position[i][1];
+    if (x < 4.5 * l0) P.kind[i] = kDummy;
+    else if (x < 5.5 * l0) P.kind[i] = kWall;
+    else if (y > 14.5 * l0) P.kind[i] = kDummy;  // a solid lid: dummies far from any fluid
+  }
+  const CellGrid g = test::grid_for(2, 20, l0, k * l0 / 2);
+  NeighborList full, step;
+  build_neighbor_list(P, g, k, full, k_near);
+  build_neighbor_list(P, g, k, step, k_near, true);
+  auto fluid_of = [&](const int32_t* b, const int32_t* e) {
+    std::vector<int32_t> v;
+    for (const int32_t* it = b; it != e; ++it)
+      if (P.kind[*it] == kFluid) v.push_back(*it);
+    return v;
+  };
+  int dry = 0, wet = 0;
+  for (std::size_t i = 0; i < P.n_owned; ++i) {
+    const std::vector<int32_t> s(step.begin(i), step.end(i)), sn(step.begin(i, k_near), step.end(i, k_near));
+    if (is_dummy(P.kind[i])) {
+      EXPECT_EQ(s, fluid_of(full.begin(i), full.end(i))) << "dummy " << i;
+      EXPECT_EQ(sn, fluid_of(full.begin(i, k_near), full.end(i, k_near))) << "dummy " << i;
+      dry += s.empty();
+      wet += !s.empty();
+    } else {
+      EXPECT_EQ(s, std::vector<int32_t>(full.begin(i), full.end(i))) << "particle " << i;
+      EXPECT_EQ(sn, std::vector<int32_t>(full.begin(i, k_near), full.end(i, k_near))) << "particle " << i;
+    }
+  }
+  EXPECT_GT(dry, 0);
+  EXPECT_GT(wet, 0);
+  EXPECT_LT(step.visited, full.visited) << "dry cells should not be visited";
+}
+
 TEST(NeighborSearch, RebuildWithMoreParticlesKeepsTheStorage) {
   // 900 particles, then a row of 30 more (3%): the second build must fit the first's room.
   const double l0 = 0.01, k = 4.0;

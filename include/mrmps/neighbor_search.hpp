@@ -47,7 +47,11 @@ struct NeighborList {
 /// Any cell side works: each pair of levels scans the cells its pair radius reaches, so a
 /// grid with half the finest pair radius as side keeps fine particles off the coarse radius.
 /// With near_factor > 0 (at most radius_factor), also the near list of that factor.
+/// With `dummies_fluid_only`, a dummy's lists hold only its fluid neighbours, and it visits
+/// only the cells that hold fluid: all that a time step reads of a dummy's neighbours with
+/// ppe.walls: extrapolated (its pressure, extrapolate_solid_pressure). Most dummies of a dam
+/// break are dry, so they cost nothing. Output needs the full lists (the PND of the dummies).
 void build_neighbor_list(const Particles& P, const CellGrid& grid, double radius_factor,
-                         NeighborList& out, double near_factor = 0);
+                         NeighborList& out, double near_factor = 0, bool dummies_fluid_only = false);
 
 }  // namespace mrmps

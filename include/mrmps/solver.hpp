@@ -78,7 +78,7 @@ class Simulation {
   void initial_hydrostatic_pressure();
   void extrapolate_wall_pressures();
   void check_petsc_options();  ///< throws CaseError naming the PETSc options no solver reads
-  void refresh_neighbors();
+  void refresh_neighbors(bool for_step = false);  ///< for_step: the lists a time step reads (dummies: fluid only)
   void write_output();
   void progress(bool force);
   void summary();
