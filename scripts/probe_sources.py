@@ -1,0 +1,73 @@
+#!/usr/bin/python3
+"""Where the water at a probe started: trace fluid particles back by id.
+
+usage: probe_sources.py OUTDIR PROBE [--t0 T] [--t1 T] [--half DX DY DZ]
+
+For every field output of OUTDIR between --t0 and --t1 (s), takes the fluid particles inside
+the box centred on probe PROBE's position (read from OUTDIR/series.h5) with half-widths
+--half (m; default 0.08 0.08 0.06, clipped by the wall the probe sits on), and prints how
+many there are, how many of each particle size, the share of their volume (size^D) per size,
+and the range and median of their starting positions (from the first output, by `id`).
+Used in docs/validation.md ("Session 13: P2 and the zones") to find which part of the
+column runs up to P2.
+"""
+import argparse
+import os
+import sys
+
+import h5py
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from plot_fields import field_files, read_fields  # noqa: E402
+
+FLUID = 0  # docs/output.md: kind 0 fluid
+
+
+def probe_position(outdir, name):
+    path = os.path.join(outdir, "series.h5")
+    with h5py.File(path, "r") as h:
+        if f"probes/{name}" not in h:
+            sys.exit(f"probe_sources.py: no probe '{name}' in {path} (has: {', '.join(h['probes'].keys())})")
+        return np.asarray(h[f"probes/{name}"].attrs["position"], dtype=float)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[1])
+    ap.add_argument("outdir")
+    ap.add_argument("probe")
+    ap.add_argument("--t0", type=float, default=0.0)
+    ap.add_argument("--t1", type=float, default=np.inf)
+    ap.add_argument("--half", type=float, nargs=3, default=[0.08, 0.08, 0.06], metavar=("DX", "DY", "DZ"))
+    a = ap.parse_args()
+    files = field_files(a.outdir)
+    if not files:
+        sys.exit(f"probe_sources.py: no field outputs in {a.outdir}/fields")
+    centre, half = probe_position(a.outdir, a.probe), np.asarray(a.half)
+    start = read_fields(files[0], ("position", "kind", "size", "id"))
+    row_of = {i: k for k, i in enumerate(start["id"])}
+    dim = 3 if np.any(start["position"][:, 2] != 0.0) else 2
+    if dim == 2:
+        half[2] = np.inf  # z = 0 in 2D: the box is DX x DY
+    print(f"{a.outdir}: fluid within +-{half[0]:g} / {half[1]:g} / {half[2]:g} m of {a.probe} at {centre.tolist()}")
+    for path in files:
+        f = read_fields(path, ("position", "kind", "size", "id"))
+        if not a.t0 <= f["time"] <= a.t1:
+            continue
+        inside = (f["kind"] == FLUID) & np.all(np.abs(f["position"] - centre) < half, axis=1)
+        rows = np.array([row_of[i] for i in f["id"][inside]], dtype=int)
+        if rows.size == 0:
+            print(f"  t {f['time']:.3f} s: none")
+            continue
+        x0, size = start["position"][rows], f["size"][inside]
+        sizes, counts = np.unique(size, return_counts=True)
+        volume = np.array([np.sum(size[size == s] ** dim) for s in sizes])
+        by_size = ", ".join(f"{s:g} m: {c} ({100 * v / volume.sum():.0f}% of the volume)"
+                            for s, c, v in zip(sizes, counts, volume))
+        ranges = "; ".join(f"{ax} {x0[:, k].min():.2f}-{x0[:, k].max():.2f} (median {np.median(x0[:, k]):.2f})"
+                           for k, ax in enumerate("xyz"[:dim]) if ax != "y" or dim == 2)
+        print(f"  t {f['time']:.3f} s: {rows.size} fluid particles; {by_size}; started at {ranges}")
+
+
+if __name__ == "__main__":
+    main()
