@@ -7,7 +7,8 @@ For every field output of OUTDIR between --t0 and --t1 (s), takes the fluid part
 the box centred on probe PROBE's position (read from OUTDIR/series.h5) with half-widths
 --half (m; default 0.08 0.08 0.06, clipped by the wall the probe sits on), and prints how
 many there are, how many of each particle size, the share of their volume (size^D) per size,
-and the range and median of their starting positions (from the first output, by `id`).
+and the range and median of their starting positions (from the first output, by `id`; in 3D
+x and z only: y runs across the tank).
 Used in docs/validation.md ("Session 13: P2 and the zones") to find which part of the
 column runs up to P2.
 """
