@@ -21,16 +21,14 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from plot_fields import field_files, read_fields  # noqa: E402
+from validation_series import probe_position  # noqa: E402
 
 FLUID = 0  # docs/output.md: kind 0 fluid
 
 
-def probe_position(outdir, name):
-    path = os.path.join(outdir, "series.h5")
+def output_time(path):
     with h5py.File(path, "r") as h:
-        if f"probes/{name}" not in h:
-            sys.exit(f"probe_sources.py: no probe '{name}' in {path} (has: {', '.join(h['probes'].keys())})")
-        return np.asarray(h[f"probes/{name}"].attrs["position"], dtype=float)
+        return float(h.attrs["time"])
 
 
 def main():
@@ -44,7 +42,7 @@ def main():
     files = field_files(a.outdir)
     if not files:
         sys.exit(f"probe_sources.py: no field outputs in {a.outdir}/fields")
-    centre, half = probe_position(a.outdir, a.probe), np.asarray(a.half)
+    centre, half = probe_position(os.path.join(a.outdir, "series.h5"), a.probe), np.asarray(a.half)
     start = read_fields(files[0], ("position", "kind", "size", "id"))
     row_of = {i: k for k, i in enumerate(start["id"])}
     dim = 3 if np.any(start["position"][:, 2] != 0.0) else 2
@@ -52,9 +50,9 @@ def main():
         half[2] = np.inf  # z = 0 in 2D: the box is DX x DY
     print(f"{a.outdir}: fluid within +-{half[0]:g} / {half[1]:g} / {half[2]:g} m of {a.probe} at {centre.tolist()}")
     for path in files:
-        f = read_fields(path, ("position", "kind", "size", "id"))
-        if not a.t0 <= f["time"] <= a.t1:
+        if not a.t0 <= output_time(path) <= a.t1:  # only the outputs in the window are read
             continue
+        f = read_fields(path, ("position", "kind", "size", "id"))
         inside = (f["kind"] == FLUID) & np.all(np.abs(f["position"] - centre) < half, axis=1)
         rows = np.array([row_of[i] for i in f["id"][inside]], dtype=int)
         if rows.size == 0:

@@ -20,6 +20,15 @@ def probe(series, name):
         return g["time"][:], g["pressure"][:]
 
 
+def probe_position(series, name):
+    """Position (3,) of probe <name> in series.h5; exits with the probes it has when there is none."""
+    with h5py.File(series, "r") as h:
+        if "probes" not in h or name not in h["probes"]:
+            have = ", ".join(h["probes"].keys()) if "probes" in h else "none"
+            raise SystemExit(f"{series}: no probe '{name}' (has: {have})")
+        return np.asarray(h["probes"][name].attrs["position"], dtype=float)
+
+
 def gauge(series, name):
     """(time, height) of /gauges/<name>, or None when series.h5 has no such gauge."""
     with h5py.File(series, "r") as h:
