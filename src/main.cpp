@@ -16,8 +16,10 @@
 #include <string>
 #include <vector>
 
-#include "mrmps/case_config.hpp"
-#include "mrmps/solver.hpp"
+#include "mrmps/case/read_case.hpp"
+#include "mrmps/parallel/collective.hpp"
+#include "mrmps/setup/geometry.hpp"
+#include "mrmps/solver/simulation.hpp"
 
 namespace {
 
@@ -35,17 +37,17 @@ const char* kUsage =
 std::string prepare_output(const mrmps::CaseParams& p, std::size_t keep_fields) {
   namespace fs = std::filesystem;
   std::error_code ec;
-  fs::create_directories(fs::path(p.out_dir) / "fields", ec);
-  if (ec) return "key 'output.dir': cannot create output directory '" + p.out_dir + "': " + ec.message();
+  fs::create_directories(fs::path(p.output.dir) / "fields", ec);
+  if (ec) return "key 'output.dir': cannot create output directory '" + p.output.dir + "': " + ec.message();
   for (const auto& [name, text] : {std::pair<std::string, std::string>{"case.yaml", p.case_text},
                                    {"resolved.yaml", p.resolved_yaml}}) {
-    const std::string path = p.out_dir + "/" + name;
+    const std::string path = p.output.dir + "/" + name;
     std::ofstream f(path);
     f << text;
-    if (!f) return "key 'output.dir': output directory '" + p.out_dir + "' is not writable (" + path + ")";
+    if (!f) return "key 'output.dir': output directory '" + p.output.dir + "' is not writable (" + path + ")";
   }
   std::size_t kept = 0;
-  for (const auto& e : fs::directory_iterator(fs::path(p.out_dir) / "fields", ec)) {
+  for (const auto& e : fs::directory_iterator(fs::path(p.output.dir) / "fields", ec)) {
     const std::string stem = e.path().stem().string();
     const bool numbered = !stem.empty() && stem.find_first_not_of("0123456789") == std::string::npos;
     if (e.path().extension() == ".tmp" ||
@@ -56,14 +58,14 @@ std::string prepare_output(const mrmps::CaseParams& p, std::size_t keep_fields) 
   }
   if (kept < keep_fields)
     std::cout << "restart: " << keep_fields - kept << " of the " << keep_fields << " field files written before "
-              << "the checkpoint are not in " << p.out_dir << "/fields (another output.dir?); fields.xmf lists "
+              << "the checkpoint are not in " << p.output.dir << "/fields (another output.dir?); fields.xmf lists "
               << "them all\n";
-  const fs::path ckpt = fs::path(p.out_dir) / "checkpoints";
+  const fs::path ckpt = fs::path(p.output.dir) / "checkpoints";
   for (const auto& e : fs::directory_iterator(ckpt, ec))
     if (e.path().extension() == ".tmp" || (p.restart.empty() && (e.path().extension() == ".h5" ||
                                                                   e.path().filename() == "latest")))
       fs::remove(e.path(), ec);
-  if (p.restart.empty()) fs::remove(fs::path(p.out_dir) / "status", ec);
+  if (p.restart.empty()) fs::remove(fs::path(p.output.dir) / "status", ec);
   return "";
 }
 
@@ -114,8 +116,8 @@ int main(int argc, char** argv) {
     } catch (const mrmps::RunError& e) {
       throw mrmps::CaseError(e.what());  // bad input (output.dir): exit 2 like the others
     }
-    out_dir = p.out_dir;
-    if (rank == 0) std::cout << "output directory: " << p.out_dir << std::endl;
+    out_dir = p.output.dir;
+    if (rank == 0) std::cout << "output directory: " << p.output.dir << std::endl;
     mrmps::Simulation sim(PETSC_COMM_WORLD, p, std::cout);  // checks the PETSc options first
     if (rank == 0) mrmps::write_status(out_dir, "running");
     status = sim.run();

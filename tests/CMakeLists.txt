@@ -15,21 +15,54 @@ set(MPI_TEST_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI
 set(MPIRUN ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG})
 set(MPIRUN_PRE ${MPIEXEC_PREFLAGS} --oversubscribe --bind-to none)
 
-add_executable(unit_tests test_main.cpp test_operators.cpp test_free_surface.cpp test_case_config.cpp
-               test_collision.cpp test_multires.cpp test_momentum.cpp
-               test_series.cpp test_run_control.cpp test_balance.cpp test_neighbor_search.cpp)
-target_link_libraries(unit_tests PRIVATE mrmps_core GTest::gtest)
-target_compile_definitions(unit_tests PRIVATE MRMPS_CASES="${CMAKE_SOURCE_DIR}/cases")
+# Unit tests (label unit): no MPI, no PETSc. unit_numerics links the numerical core alone
+# (Eigen), which shows it stands on its own; unit_tests covers case reading, geometry, the
+# serial parts of balance and run control, and the docs' case reference.
+add_executable(unit_numerics test_particles.cpp test_operators.cpp test_free_surface.cpp test_collision.cpp
+               test_multires.cpp test_neighbor_search.cpp)
+target_link_libraries(unit_numerics PRIVATE mrmps_numerics GTest::gtest_main)
+add_test(NAME unit_numerics COMMAND unit_numerics)
+add_executable(unit_tests test_case_config.cpp test_case_reference.cpp test_geometry.cpp test_balance.cpp
+               test_run_control.cpp test_json.cpp)
+target_link_libraries(unit_tests PRIVATE mrmps_solver GTest::gtest_main)
+target_compile_definitions(unit_tests PRIVATE MRMPS_CASES="${CMAKE_SOURCE_DIR}/cases"
+                           MRMPS_DOCS="${CMAKE_SOURCE_DIR}/docs")
 add_test(NAME unit_tests COMMAND unit_tests)
-set_tests_properties(unit_tests PROPERTIES ENVIRONMENT "${MPI_TEST_ENV}"
+set_tests_properties(unit_numerics unit_tests PROPERTIES LABELS unit WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+
+# The numerical core knows no MPI, PETSc, HDF5, METIS or YAML (cmake/check_layer.cmake, from
+# the compiler's dependency lists), and the check rejects a file that breaks the rule.
+get_target_property(EIGEN_INC Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+get_target_property(PETSC_INC PkgConfig::PETSC INTERFACE_INCLUDE_DIRECTORIES)
+set(LAYER_FLAGS -I${CMAKE_SOURCE_DIR}/include)
+foreach(dir ${EIGEN_INC} ${PETSC_INC} ${MPI_CXX_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS} ${METIS_INCLUDE_DIR}
+        ${YAML_CPP_INCLUDE_DIR})
+  list(APPEND LAYER_FLAGS -I${dir})
+endforeach()
+file(GLOB NUMERICS_FILES ${CMAKE_SOURCE_DIR}/src/numerics/*.cpp ${CMAKE_SOURCE_DIR}/include/mrmps/numerics/*.hpp)
+string(REPLACE ";" "\\;" LAYER_FLAGS_ARG "${LAYER_FLAGS}")
+add_test(NAME numerics_layer COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER} "-DFLAGS=${LAYER_FLAGS}"
+         "-DSOURCES=${NUMERICS_FILES}" -P ${CMAKE_SOURCE_DIR}/cmake/check_layer.cmake)
+add_test(NAME numerics_layer_rejects_mpi COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER} "-DFLAGS=${LAYER_FLAGS}"
+         -DSOURCES=${CMAKE_CURRENT_SOURCE_DIR}/data/layer_violation.cpp -P ${CMAKE_SOURCE_DIR}/cmake/check_layer.cmake)
+set_tests_properties(numerics_layer numerics_layer_rejects_mpi PROPERTIES LABELS unit)
+set_tests_properties(numerics_layer_rejects_mpi PROPERTIES WILL_FAIL TRUE)
+
+# Tests that need MPI and PETSc initialised (label mpi): one process for the bodies, series
+# and probes; 1, 2 and 4 ranks for the PPE and the migration.
+add_executable(solver_tests test_main.cpp test_momentum.cpp test_series.cpp)
+target_link_libraries(solver_tests PRIVATE mrmps_solver GTest::gtest)
+target_compile_definitions(solver_tests PRIVATE MRMPS_CASES="${CMAKE_SOURCE_DIR}/cases")
+add_test(NAME solver_tests COMMAND solver_tests)
+set_tests_properties(solver_tests PROPERTIES ENVIRONMENT "${MPI_TEST_ENV}" LABELS mpi
                      WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_executable(mpi_tests test_main.cpp test_ppe.cpp test_redistribute.cpp)
-target_link_libraries(mpi_tests PRIVATE mrmps_core GTest::gtest)
+target_link_libraries(mpi_tests PRIVATE mrmps_solver GTest::gtest)
 target_compile_definitions(mpi_tests PRIVATE MRMPS_CASES="${CMAKE_SOURCE_DIR}/cases")
 foreach(np 1 2 4)
   add_test(NAME mpi_tests_np_${np} COMMAND ${MPIRUN} ${np} ${MPIRUN_PRE} $<TARGET_FILE:mpi_tests>)
-  set_tests_properties(mpi_tests_np_${np} PROPERTIES ENVIRONMENT "${MPI_TEST_ENV}" PROCESSORS ${np})
+  set_tests_properties(mpi_tests_np_${np} PROPERTIES ENVIRONMENT "${MPI_TEST_ENV}" PROCESSORS ${np} LABELS mpi)
 endforeach()
 
 # --- integration: run the solver, then check its output with a post-processing script ---

@@ -2,9 +2,9 @@
 /// Test helpers: particles on a square / cubic lattice.
 #include <random>
 
-#include "mrmps/domain.hpp"
-#include "mrmps/neighbor_search.hpp"
-#include "mrmps/operators.hpp"
+#include "mrmps/numerics/cell_grid.hpp"
+#include "mrmps/numerics/neighbor_search.hpp"
+#include "mrmps/numerics/operators.hpp"
 
 namespace mrmps::test {
 
@@ -43,15 +43,13 @@ inline CellGrid grid_for(int dim, int n, double l0, double h) {
 /// paper, Eq 18 as written: no corrective matrix, no hydrostatic reference, no dry-wall
 /// continuation (the case defaults add those; tests of them set them).
 inline MpsModel model(int dim, double re, double re_lap) {
-  CaseParams p;
-  p.gradient_correction = false;
-  p.gradient_hydrostatic_reference = false;
-  p.gradient_dry_walls_hydrostatic = false;
-  p.dim = dim;
-  p.re_factor = re;
-  p.re_lap_factor = re_lap;
-  p.gravity = Vec3::Zero();
-  return MpsModel::from_case(p);
+  FluidSettings fluid;
+  fluid.gravity = Vec3::Zero();
+  GradientSettings gradient;
+  gradient.correction = false;
+  gradient.hydrostatic_reference = false;
+  gradient.dry_walls_hydrostatic = false;
+  return MpsModel(dim, fluid, KernelSettings{re, re_lap}, gradient, FreeSurfaceSettings{});
 }
 
 }  // namespace mrmps::test

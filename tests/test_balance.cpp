@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <numeric>
 
-#include "mrmps/balance.hpp"
+#include "mrmps/parallel/balance.hpp"
 
 using namespace mrmps;
 

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "mrmps/case_config.hpp"
+#include "mrmps/case/read_case.hpp"
 
 using namespace mrmps;
 
@@ -36,12 +36,12 @@ TEST(CaseConfig, DefaultsAndOverrides) {
   const auto file = write_case("ok", kCase);
   const CaseParams p = read_case(file, {"time.end=0.25", "ppe.gamma=0.02", "geometry.fluid.0.max=[0.1, 0.2]"});
   EXPECT_EQ(p.dim, 2);
-  EXPECT_DOUBLE_EQ(p.spacing, 0.01);
-  EXPECT_DOUBLE_EQ(p.t_end, 0.25);
-  EXPECT_DOUBLE_EQ(p.gamma, 0.02);
-  EXPECT_DOUBLE_EQ(p.fluid.at(0).max[0], 0.1);
-  EXPECT_DOUBLE_EQ(p.re_lap_factor, 4.0);
-  EXPECT_DOUBLE_EQ(p.gravity[1], -9.81);
+  EXPECT_DOUBLE_EQ(p.resolution.spacing, 0.01);
+  EXPECT_DOUBLE_EQ(p.time.end, 0.25);
+  EXPECT_DOUBLE_EQ(p.ppe.gamma, 0.02);
+  EXPECT_DOUBLE_EQ(p.geometry.fluid.at(0).max[0], 0.1);
+  EXPECT_DOUBLE_EQ(p.kernel.re_lap, 4.0);
+  EXPECT_DOUBLE_EQ(p.fluid.gravity[1], -9.81);
   ASSERT_EQ(p.petsc.size(), 1u);
   EXPECT_EQ(p.petsc[0].first, "pressure_ksp_rtol");
   EXPECT_NE(p.resolved_yaml.find("gamma: 0.02"), std::string::npos);
@@ -90,8 +90,8 @@ TEST(CaseConfig, GaugesAreRead) {
   const auto file = write_case("gauges", kCase);
   const CaseParams p = read_case(file, {"series.interval=0.01", "gauges=[{name: H1, position: [0.1]}, "
                                                                 "{name: H2, position: [0.3], interval: 0.002}]"});
-  ASSERT_EQ(p.gauges.size(), 2u);
-  EXPECT_EQ(p.gauges[0].position, Vec3(0.1, 0, 0));
-  EXPECT_EQ(p.gauges[0].interval, 0.01);
-  EXPECT_EQ(p.gauges[1].interval, 0.002);
+  ASSERT_EQ(p.series.gauges.size(), 2u);
+  EXPECT_EQ(p.series.gauges[0].position, Vec3(0.1, 0, 0));
+  EXPECT_EQ(p.series.gauges[0].interval, 0.01);
+  EXPECT_EQ(p.series.gauges[1].interval, 0.002);
 }

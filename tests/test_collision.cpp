@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "lattice.hpp"
-#include "mrmps/collision.hpp"
+#include "mrmps/numerics/collision.hpp"
 
 using namespace mrmps;
 

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "lattice.hpp"
-#include "mrmps/free_surface.hpp"
+#include "mrmps/numerics/free_surface.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -19,7 +19,7 @@ void check_block(int dim, int n) {
   NeighborList nl;
   build_neighbor_list(P, test::grid_for(dim, n, l0, m.re_lap(l0)), m.re_lap_factor, nl);
   number_density(m, P, nl, P.number_density);
-  const std::size_t count = detect_free_surface(m, SurfaceRule{}, P, nl);
+  const std::size_t count = detect_free_surface(m, FreeSurfaceSettings{}, P, nl);
   std::size_t outer = 0;
   for (std::size_t i = 0; i < P.n_owned; ++i) {
     bool on_edge = false;
@@ -57,17 +57,12 @@ TEST(FreeSurface, HydrostaticSurfacePressureFollowsTheFaceDirection) {
   // the bottom face 0, the top corners rho |g| L / 2 cos 45 deg; interior particles keep theirs.
   const double l0 = 0.01;
   const int n = 16;
-  CaseParams c;
-  c.dim = 2;
-  c.re_factor = 2.1;
-  c.re_lap_factor = 4.0;
-  c.gravity = Vec3(0, -9.81, 0);
-  const MpsModel m = MpsModel::from_case(c);
+  const MpsModel m(2, FluidSettings{}, KernelSettings{2.1, 4.0}, GradientSettings{}, FreeSurfaceSettings{});
   Particles P = test::lattice(2, n, l0);
   NeighborList nl;
   build_neighbor_list(P, test::grid_for(2, n, l0, m.re_lap(l0)), m.re_lap_factor, nl);
   number_density(m, P, nl, P.number_density);
-  detect_free_surface(m, SurfaceRule{}, P, nl);
+  detect_free_surface(m, FreeSurfaceSettings{}, P, nl);
   std::fill(P.pressure.begin(), P.pressure.end(), 123.0);
   set_surface_pressures(m, P, nl);
   const double half_layer = 1000.0 * 9.81 * l0 / 2;
@@ -93,13 +88,9 @@ struct EdgeCorner {
 
 EdgeCorner edge_corner(bool dry_walls_air) {
   const double l0 = 0.01, rho = 1000, g = 9.81;
-  CaseParams c;
-  c.dim = 3;
-  c.re_factor = 2.4;
-  c.re_lap_factor = 3.1;
-  c.gravity = Vec3(0, 0, -g);
-  c.surface_dry_walls_air = dry_walls_air;
-  const MpsModel m = MpsModel::from_case(c);
+  FreeSurfaceSettings rule;
+  rule.dry_walls_air = dry_walls_air;
+  const MpsModel m(3, FluidSettings::for_dimension(3), KernelSettings{2.4, 3.1}, GradientSettings{}, rule);
   const int n = 10, surface = 6, top = surface + 4;
   const double zs = (surface + 0.5) * l0;  // the water's surface, half a layer above the top row
   Particles P;
@@ -119,7 +110,7 @@ EdgeCorner edge_corner(bool dry_walls_air) {
   NeighborList nl;
   build_neighbor_list(P, test::grid_for(3, top + 1, l0, m.re_lap(l0)), m.re_lap_factor, nl);
   number_density(m, P, nl, P.number_density);
-  detect_free_surface(m, SurfaceRule{}, P, nl);
+  detect_free_surface(m, FreeSurfaceSettings{}, P, nl);
   set_surface_pressures(m, P, nl);
   return {P.free_surface[corner] != 0, P.pressure[corner]};
 }

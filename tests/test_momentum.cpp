@@ -1,4 +1,4 @@
-/// Momentum balance of fluid, free body and walls in a closed box (issue 4, docs/numerics.md
+/// Momentum balance of fluid, free body and walls in a closed box (docs/numerics.md
 /// "Rigid bodies"): with ppe.gradient: symmetric (Eq 5 / Eq 18, pair pressure P_i + P_j) and
 /// body_force.method: reaction, the pressure and viscous pair terms cancel between fluid,
 /// body and walls to round-off; with the default `min` gradient they do not.
@@ -10,7 +10,7 @@
 #include <random>
 
 #include "lattice.hpp"
-#include "mrmps/body.hpp"
+#include "mrmps/solver/rigid_bodies.hpp"
 
 using namespace mrmps;
 

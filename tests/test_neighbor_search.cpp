@@ -1,6 +1,6 @@
 /// Neighbour lists (neighbor_search.hpp): the same pairs as a brute-force search, and storage
 /// that survives a rebuild with a few more particles (each reallocation raised the peak RSS:
-/// docs/performance.md, "Session 7: memory").
+/// docs/performance.md, "Memory").
 #include <gtest/gtest.h>
 
 #include <algorithm>

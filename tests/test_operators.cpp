@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "lattice.hpp"
-#include "mrmps/kernel.hpp"
+#include "mrmps/numerics/kernel.hpp"
 
 using namespace mrmps;
 

@@ -6,7 +6,8 @@
 #include <map>
 #include <sstream>
 
-#include "mrmps/solver.hpp"
+#include "mrmps/case/read_case.hpp"
+#include "mrmps/solver/simulation.hpp"
 
 using namespace mrmps;
 
@@ -171,7 +172,7 @@ double layer_pressure_error(const std::string& laplacian_reference, PetscInt* it
   sim.advance();
   PetscOptionsClearValue(nullptr, "-pressure_ksp_rtol");
   *iterations = sim.last_ppe().iterations;
-  const double rho_g = p.rho * 9.81, H = 0.1;
+  const double rho_g = p.fluid.density * 9.81, H = 0.1;
   double err = 0;
   for (std::size_t i = 0; i < P.n_owned; ++i)
     if (P.kind[i] == kFluid) err = std::max(err, std::abs(P.pressure[i] - rho_g * (H - z0.at(P.id[i]))) / (rho_g * H));

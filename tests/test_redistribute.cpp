@@ -1,11 +1,13 @@
-/// Domain::redistribute (MPI): particles reach owners that are not neighbour ranks.
+/// MigrationPlan::to_owners (MPI): particles reach owners that are not neighbour ranks.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 
-#include "mrmps/balance.hpp"
-#include "mrmps/geometry.hpp"
-#include "mrmps/solver.hpp"
+#include "mrmps/parallel/balance.hpp"
+#include "mrmps/case/read_case.hpp"
+#include "mrmps/parallel/halo.hpp"
+#include "mrmps/parallel/migration.hpp"
+#include "mrmps/setup/geometry.hpp"
 
 using namespace mrmps;
 
@@ -17,15 +19,16 @@ TEST(Redistribute, ScrambledOwnersReachEveryRank) {
                                  {"particles.spacing=0.008", "output.dir=/tmp/mrmps_test_redistribute"});
   const CellGrid grid = case_cell_grid(p);
   Particles all = generate_particles(p);
-  Domain dom(PETSC_COMM_WORLD, grid);
+  Partition dom(MPI_COMM_WORLD, grid);
+  HaloPlan halo;
   dom.partition(cell_work(grid, all, all.size_all()));
   Particles P = dom.select_owned(all);
-  dom.build_halo(P);
+  halo.build(dom, P);
   std::vector<int> owners(grid.count());
   for (long c = 0; c < grid.count(); ++c) owners[c] = static_cast<int>((c * 7919) % 13) % dom.nranks();
-  dom.set_cell_owners(owners);
-  EXPECT_EQ(dom.cell_owners(), owners);
-  dom.redistribute(P);
+  dom.assign(owners);
+  EXPECT_EQ(dom.owners(), owners);
+  MigrationPlan::to_owners(dom, P).apply(P);
   EXPECT_EQ(P.n_ghost(), 0u);
   for (std::size_t i = 0; i < P.n_owned; ++i) ASSERT_EQ(owners[grid.cell_of(P.position[i])], dom.rank());
   // Gather the ids on rank 0: the same set as generated.
@@ -40,7 +43,7 @@ TEST(Redistribute, ScrambledOwnersReachEveryRank) {
   std::sort(expect.begin(), expect.end());
   EXPECT_EQ(ids, expect);
   // The new partition's halo is consistent: ghosts come only from cells next to owned cells.
-  dom.build_halo(P);
+  halo.build(dom, P);
   std::vector<long> st;
   for (std::size_t i = P.n_owned; i < P.size_all(); ++i) {
     grid.stencil(grid.cell_of(P.position[i]), st);

@@ -3,8 +3,8 @@
 
 #include <fstream>
 
-#include "mrmps/case_config.hpp"
-#include "mrmps/run_control.hpp"
+#include "mrmps/case/read_case.hpp"
+#include "mrmps/solver/run_control.hpp"
 
 using namespace mrmps;
 
@@ -58,12 +58,12 @@ TEST(CheckpointKeys, DefaultsOffAndNegativeRejected) {
                          "  fluid:\n    - {min: [0, 0], max: [0.2, 0.3]}\n"
                          "time: {end: 0.5}\n";
   const CaseParams p = read_case(file, {});
-  EXPECT_EQ(p.checkpoint_interval, 0);
-  EXPECT_EQ(p.checkpoint_wall_interval, 0);
-  EXPECT_EQ(p.checkpoint_every_steps, 0);
+  EXPECT_EQ(p.checkpoint.interval, 0);
+  EXPECT_EQ(p.checkpoint.wall_interval, 0);
+  EXPECT_EQ(p.checkpoint.every_steps, 0);
   EXPECT_TRUE(p.restart.empty());
   const CaseParams q = read_case(file, {"checkpoint.wall_interval=1800", "restart=runs/x/checkpoints/000100.h5"});
-  EXPECT_EQ(q.checkpoint_wall_interval, 1800);
+  EXPECT_EQ(q.checkpoint.wall_interval, 1800);
   EXPECT_EQ(q.restart, "runs/x/checkpoints/000100.h5");
   for (const char* bad : {"checkpoint.interval=-1", "checkpoint.wall_interval=-5", "checkpoint.every_steps=-2"}) {
     try {

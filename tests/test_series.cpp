@@ -4,9 +4,10 @@
 #include <unistd.h>
 
 #include "lattice.hpp"
-#include "mrmps/gauges.hpp"
-#include "mrmps/probes.hpp"
-#include "mrmps/series.hpp"
+#include "mrmps/case/read_case.hpp"
+#include "mrmps/solver/gauges.hpp"
+#include "mrmps/solver/probes.hpp"
+#include "mrmps/io/series.hpp"
 
 using namespace mrmps;
 

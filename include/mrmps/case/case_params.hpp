@@ -1,0 +1,49 @@
+#pragma once
+/// @file case_params.hpp
+/// All parameters of a run, resolved from the case file and its overrides: one settings
+/// struct per case section, each owned by the module it configures (docs/case-reference.md).
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "mrmps/numerics/collision.hpp"
+#include "mrmps/numerics/model.hpp"
+#include "mrmps/setup/bodies.hpp"
+#include "mrmps/setup/geometry.hpp"
+#include "mrmps/solver/settings.hpp"
+
+namespace mrmps {
+
+struct CaseParams {
+  std::string case_file;         ///< the case file as named on the command line
+  std::string name;              ///< its stem
+  std::string case_text;         ///< the case file as given (OUTDIR/case.yaml)
+  std::string resolved_yaml;     ///< every key with its value (OUTDIR/resolved.yaml)
+  std::map<std::string, std::string> resolved;  ///< the same, flat: key -> value as YAML text
+  int dim = 2;                   ///< dimension: 2 or 3
+  FluidSettings fluid;
+  KernelSettings kernel;
+  ResolutionSettings resolution;
+  GeometrySettings geometry;
+  InitialSettings initial;
+  GradientSettings gradient;
+  FreeSurfaceSettings free_surface;
+  PpeSettings ppe;
+  CollisionSettings collision;
+  TimeSettings time;
+  OutputSettings output;
+  SeriesSettings series;
+  BodiesSettings bodies;
+  CheckpointSettings checkpoint;
+  BalanceSettings balance;
+  std::string restart;           ///< restart: checkpoint file to continue from ("": a fresh run)
+  std::vector<std::pair<std::string, std::string>> petsc;  ///< petsc: block (options without the dash)
+
+  int vertical() const { return dim - 1; }
+  std::vector<double> levels() const { return resolution.levels(); }
+  double finest() const { return resolution.finest(); }
+  double coarsest() const { return resolution.coarsest(); }
+};
+
+}  // namespace mrmps

@@ -1,0 +1,181 @@
+/// @file read_case.cpp
+/// read_case and the readers of the model's and the solver's sections (fluid, kernel,
+/// gradient, free surface, PPE, collision, time, output, checkpoint, balance). The geometry,
+/// the resolution and the series have readers of their own (read_geometry.cpp, read_series.cpp).
+#include "mrmps/case/read_case.hpp"
+
+#include <filesystem>
+
+namespace mrmps {
+
+FluidSettings read_fluid(Config& c, int dim) {
+  FluidSettings f = FluidSettings::for_dimension(dim);
+  f.density = c.get_double("fluid.density", f.density);
+  require_positive(c, "fluid.density", f.density);
+  f.viscosity = c.get_double("fluid.viscosity", f.viscosity);
+  if (f.viscosity < 0) c.fail("fluid.viscosity", "must not be negative");
+  f.gravity = c.get_vec("fluid.gravity", dim, f.gravity);
+  return f;
+}
+
+KernelSettings read_kernel(Config& c, int dim) {
+  KernelSettings k = KernelSettings::for_dimension(dim);
+  k.re_lap = c.get_double("kernel.re_lap", k.re_lap);
+  require_positive(c, "kernel.re_lap", k.re_lap - 1.0);
+  k.re = c.get_double("kernel.re", k.re);
+  require_positive(c, "kernel.re", k.re - 1.0);
+  return k;
+}
+
+InitialSettings read_initial(Config& c) {
+  InitialSettings s;
+  s.hydrostatic = c.get_bool("initial.hydrostatic", s.hydrostatic);
+  return s;
+}
+
+GradientSettings read_gradient(Config& c) {
+  GradientSettings g;
+  g.form = get_enum(c, "ppe.gradient", g.form,
+                    {{"symmetric", GradientForm::kSymmetric}, {"min", GradientForm::kMin},
+                     {"difference", GradientForm::kDifference}});
+  g.correction = c.get_bool("ppe.gradient_correction", g.correction);
+  g.hydrostatic_reference =
+      get_enum(c, "ppe.gradient_reference", g.hydrostatic_reference, {{"pressure", false}, {"hydrostatic", true}});
+  g.dry_walls_hydrostatic =
+      get_enum(c, "ppe.gradient_dry_walls", g.dry_walls_hydrostatic, {{"zero", false}, {"hydrostatic", true}});
+  return g;
+}
+
+FreeSurfaceSettings read_free_surface(Config& c) {
+  FreeSurfaceSettings s;
+  s.pnd_low = c.get_double("free_surface.pnd_low", s.pnd_low);
+  s.pnd_high = c.get_double("free_surface.pnd_high", s.pnd_high);
+  s.alpha = c.get_double("free_surface.alpha", s.alpha);
+  s.wall_pnd = c.get_double("free_surface.wall_pnd", s.wall_pnd);
+  s.hydrostatic_pressure =
+      get_enum(c, "free_surface.pressure", s.hydrostatic_pressure, {{"zero", false}, {"hydrostatic", true}});
+  s.dry_walls_air = get_enum(c, "free_surface.dry_walls", s.dry_walls_air, {{"air", true}, {"solid", false}});
+  return s;
+}
+
+PpeSettings read_ppe(Config& c, const KernelSettings& k) {
+  PpeSettings s;
+  s.gamma = c.get_double("ppe.gamma", s.gamma);
+  if (s.gamma < 0 || s.gamma > 1) c.fail("ppe.gamma", "must lie in [0, 1]");
+  s.gamma_interface = c.get_double("ppe.gamma_interface", s.gamma_interface);
+  if (s.gamma_interface < 0 || s.gamma_interface > 1) c.fail("ppe.gamma_interface", "must lie in [0, 1]");
+  s.clamp_negative = c.get_bool("ppe.clamp_negative", s.clamp_negative);
+  s.divergence_relaxation = c.get_double("ppe.divergence_relaxation", s.divergence_relaxation);
+  if (!(s.divergence_relaxation > 0 && s.divergence_relaxation <= 1))
+    c.fail("ppe.divergence_relaxation", "must lie in (0, 1]");
+  // Derived default: the PND / gradient radius, at most 2.1 (docs/numerics.md, "Preconditioner
+  // on a sparser matrix").
+  s.preconditioner_radius =
+      c.get_double("ppe.preconditioner_radius", PpeSettings::default_preconditioner_radius(k.re, k.re_lap));
+  if (s.preconditioner_radius != 0 && !(s.preconditioner_radius > 1 && s.preconditioner_radius <= k.re_lap))
+    c.fail("ppe.preconditioner_radius", "must be 0 (off) or lie in (1, kernel.re_lap]");
+  s.walls_unknown = get_enum(c, "ppe.walls", s.walls_unknown, {{"extrapolated", false}, {"unknowns", true}});
+  s.laplacian_hydrostatic =
+      get_enum(c, "ppe.laplacian_reference", s.laplacian_hydrostatic, {{"pressure", false}, {"hydrostatic", true}});
+  return s;
+}
+
+CollisionSettings read_collision(Config& c) {
+  CollisionSettings s;
+  s.enabled = c.get_bool("collision.enabled", s.enabled);
+  s.distance_ratio = c.get_double("collision.distance", s.distance_ratio);
+  s.restitution = c.get_double("collision.restitution", s.restitution);
+  s.wall_guard = c.get_bool("collision.wall_guard", s.wall_guard);
+  if (s.distance_ratio <= 0 || s.distance_ratio >= 1) c.fail("collision.distance", "must lie in (0, 1)");
+  if (s.restitution < 0 || s.restitution > 1) c.fail("collision.restitution", "must lie in [0, 1]");
+  return s;
+}
+
+TimeSettings read_time(Config& c) {
+  TimeSettings t;
+  t.end = c.require_double("time.end");
+  require_positive(c, "time.end", t.end);
+  t.dt = c.get_double("time.dt", t.dt);
+  if (t.dt < 0) c.fail("time.dt", "must be positive (or 0 for the adaptive step)");
+  t.courant = c.get_double("time.courant", t.courant);
+  require_positive(c, "time.courant", t.courant);
+  t.pressure_courant = c.get_double("time.pressure_courant", t.pressure_courant);
+  require_positive(c, "time.pressure_courant", t.pressure_courant);
+  t.dt_max = c.get_double("time.dt_max", t.dt_max);
+  if (t.dt_max < 0) c.fail("time.dt_max", "must not be negative");
+  t.viscous_factor = c.get_double("time.viscous_factor", t.viscous_factor);
+  require_positive(c, "time.viscous_factor", t.viscous_factor);
+  t.max_steps = c.get_int("time.max_steps", static_cast<int>(t.max_steps));
+  return t;
+}
+
+OutputSettings read_output(Config& c, const std::string& case_name, const TimeSettings& t) {
+  OutputSettings o;
+  o.dir = c.get_string("output.dir", "runs/" + case_name);  // derived default
+  if (o.dir.empty()) c.fail("output.dir", "must not be empty");
+  o.interval = c.get_double("output.interval", t.end / 20);  // derived default
+  if (o.interval < 0) c.fail("output.interval", "must not be negative");
+  o.every_steps = c.get_int("output.every_steps", static_cast<int>(o.every_steps));
+  o.progress_seconds = c.get_double("output.progress_seconds", o.progress_seconds);
+  return o;
+}
+
+CheckpointSettings read_checkpoint_settings(Config& c) {
+  CheckpointSettings s;
+  s.interval = c.get_double("checkpoint.interval", s.interval);
+  if (s.interval < 0) c.fail("checkpoint.interval", "must not be negative (0: off)");
+  s.wall_interval = c.get_double("checkpoint.wall_interval", s.wall_interval);
+  if (s.wall_interval < 0) c.fail("checkpoint.wall_interval", "must not be negative (0: off)");
+  s.every_steps = c.get_int("checkpoint.every_steps", static_cast<int>(s.every_steps));
+  if (s.every_steps < 0) c.fail("checkpoint.every_steps", "must not be negative (0: off)");
+  return s;
+}
+
+BalanceSettings read_balance(Config& c, const GeometrySettings& g) {
+  BalanceSettings s;
+  s.threshold = c.get_double("balance.threshold", s.threshold);
+  if (!(s.threshold >= 1)) c.fail("balance.threshold", "must be at least 1 (max / mean work over ranks)");
+  s.check_every = c.get_int("balance.check_every", static_cast<int>(s.check_every));
+  if (s.check_every < 0) c.fail("balance.check_every", "must not be negative (0: never rebalance)");
+  s.skewed_start = get_enum(c, "balance.initial", s.skewed_start, {{"metis", false}, {"slabs_skewed", true}});
+  if (s.skewed_start && g.periodic.any())
+    c.fail("balance.initial", "'slabs_skewed' cannot be combined with geometry.periodic");
+  return s;
+}
+
+CaseParams read_case(const std::string& file, const std::vector<std::string>& overrides) {
+  Config c(file, overrides);
+  CaseParams p;
+  p.case_file = file;
+  p.name = std::filesystem::path(file).stem().string();
+  p.case_text = c.text();
+  p.dim = c.get_int("dimension", p.dim);
+  if (p.dim != 2 && p.dim != 3) c.fail("dimension", "must be 2 or 3");
+  const int D = p.dim;
+  p.fluid = read_fluid(c, D);
+  p.kernel = read_kernel(c, D);
+  const double spacing = c.require_double("particles.spacing");
+  require_positive(c, "particles.spacing", spacing);
+  p.geometry = read_geometry(c, D, spacing);
+  p.resolution = read_resolution(c, D, spacing, p.geometry);
+  check_periodic(c, D, p.geometry, p.kernel, p.resolution);
+  p.initial = read_initial(c);
+  p.gradient = read_gradient(c);
+  p.free_surface = read_free_surface(c);
+  p.ppe = read_ppe(c, p.kernel);
+  p.collision = read_collision(c);
+  p.time = read_time(c);
+  p.output = read_output(c, p.name, p.time);
+  p.series = read_series(c, D, p.geometry);
+  p.bodies = read_bodies(c, D, p.geometry, spacing);
+  p.checkpoint = read_checkpoint_settings(c);
+  p.restart = c.get_string("restart", p.restart);
+  p.balance = read_balance(c, p.geometry);
+  p.petsc = c.get_map("petsc");
+  c.check_unknown();
+  p.resolved_yaml = c.resolved_yaml();
+  p.resolved = c.resolved();
+  return p;
+}
+
+}  // namespace mrmps

@@ -1,0 +1,156 @@
+/// @file neighbor_search.cpp
+/// Cell-list neighbour search with one bucket list per resolution level (method notes 6):
+/// cells have half the side of the finest pair radius, and particle i looks at level b only
+/// within the reach of the pair radius (Eqs 16-17) of its own level and b. A fine particle
+/// therefore visits the 5^D fine cells for fine neighbours, and a few more cells for the
+/// sparse coarse ones, instead of the coarsest radius for all.
+#include "mrmps/numerics/neighbor_search.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "mrmps/numerics/kernel.hpp"
+
+namespace mrmps {
+namespace {
+
+/// Index of size L in `levels`, appending it when new (a few levels: a linear scan).
+int level_of(std::vector<double>& levels, double L) {
+  for (std::size_t k = 0; k < levels.size(); ++k)
+    if (levels[k] == L) return static_cast<int>(k);
+  levels.push_back(L);
+  return static_cast<int>(levels.size()) - 1;
+}
+
+}  // namespace
+
+void build_neighbor_list(const Particles& P, const CellGrid& grid, double radius_factor,
+                         NeighborList& out, double near_factor, bool dummies_fluid_only) {
+  const std::size_t n_all = P.size_all(), n = P.n_owned;
+  const long nc = grid.count();
+  // Level and cell of every particle (owned and ghost).
+  std::vector<double> levels;
+  std::vector<int> level(n_all);
+  std::vector<long> cell(n_all);
+  for (std::size_t i = 0; i < n_all; ++i) {
+    level[i] = level_of(levels, P.size[i]);
+    cell[i] = grid.cell_of(P.position[i]);
+  }
+  const long nlev = static_cast<long>(levels.size());
+  // Buckets by (level, cell): counting sort.
+  std::vector<std::size_t> start(nlev * nc + 1, 0);
+  for (std::size_t i = 0; i < n_all; ++i)
+    if (cell[i] >= 0) ++start[level[i] * nc + cell[i] + 1];
+  for (long c = 0; c < nlev * nc; ++c) start[c + 1] += start[c];
+  std::vector<int32_t> bucket(start[nlev * nc]);
+  std::vector<uint8_t> has_fluid(dummies_fluid_only ? nlev * nc : 0, 0);  // per (level, cell)
+  {
+    std::vector<std::size_t> fill(start.begin(), start.end() - 1);
+    for (std::size_t i = 0; i < n_all; ++i) {
+      if (cell[i] < 0) continue;
+      bucket[fill[level[i] * nc + cell[i]]++] = static_cast<int32_t>(i);
+      if (dummies_fluid_only && P.kind[i] == kFluid) has_fluid[level[i] * nc + cell[i]] = 1;
+    }
+  }
+  // Reach in cells of the pair radius of levels (a, b).
+  std::vector<long> reach(nlev * nlev);
+  for (long a = 0; a < nlev; ++a)
+    for (long b = 0; b < nlev; ++b)
+      reach[a * nlev + b] = static_cast<long>(
+          std::ceil(pair_radius(radius_factor * levels[a], radius_factor * levels[b]) / grid.h - 1e-12));
+
+  // Capacity for the entries expected (the last build's mean per particle; 48, and 24 for the
+  // near list, at the first), with 25% headroom: reserving exactly n * 48 reallocated the list
+  // whenever particles migrated in, and every reallocation raised the peak RSS (+1 MB per step
+  // on a 7k-particle rank; docs/performance.md, "Memory").
+  const std::size_t last_n = out.offset.empty() ? 0 : out.offset.size() - 1;
+  auto restart = [&](std::vector<std::size_t>& offset, std::vector<int32_t>& index, double first_guess) {
+    const double per_particle = last_n > 0 && !index.empty() ? static_cast<double>(index.size()) / last_n : first_guess;
+    const auto expected = static_cast<std::size_t>(per_particle * static_cast<double>(n));
+    offset.assign(n + 1, 0);
+    index.clear();
+    if (index.capacity() < expected) index.reserve(expected + expected / 4);
+  };
+  restart(out.offset, out.index, 48.0);
+  out.visited = 0;
+  out.near_factor = std::min(near_factor, radius_factor);
+  const bool with_near = out.near_factor > 0;
+  if (with_near) {
+    restart(out.near_offset, out.near_index, 24.0);
+  } else {
+    out.near_offset.clear();
+    out.near_index.clear();
+  }
+  // Candidates are written unconditionally and kept by advancing the count by the test's
+  // outcome: no branch on a test that passes a third to a half of the time. The search got 19%
+  // faster in 3D and 46% over a whole 2D dam break, but 20% slower over the first 2D steps,
+  // while the lattice's regular pattern is easy to predict (docs/performance.md, "What makes a step fast").
+  std::vector<int32_t> found(64), found_near(64);
+  std::size_t visited = 0;
+  const int dz = grid.dim == 3 ? 1 : 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    std::size_t n_found = 0, n_near = 0;
+    const Vec3 xi = P.position[i];  // a local copy: the stores below may alias, as far as the compiler knows
+    const double re_i = radius_factor * P.size[i];
+    const bool fluid_only = dummies_fluid_only && is_dummy(P.kind[i]);
+    double re2 = 0, rn2 = 0;
+    // Candidates of buckets [k0, k1): kept within the pair radius (and the fluid, for a dummy).
+    auto scan = [&](std::size_t k0, std::size_t k1) {
+      visited += k1 - k0;
+      if (found.size() < n_found + (k1 - k0)) found.resize(2 * (n_found + (k1 - k0)));
+      if (found_near.size() < n_near + (k1 - k0)) found_near.resize(2 * (n_near + (k1 - k0)));
+      for (std::size_t k = k0; k < k1; ++k) {
+        const int32_t j = bucket[k];
+        const double d2 = (P.position[j] - xi).squaredNorm();
+        const bool kept = (static_cast<std::size_t>(j) != i) & (!fluid_only | (P.kind[j] == kFluid));
+        found[n_found] = j;
+        n_found += kept & (d2 < re2);
+        found_near[n_near] = j;
+        n_near += with_near & kept & (d2 < rn2);
+      }
+    };
+    const auto ci = grid.coords(cell[i]);
+    for (long b = 0; b < nlev; ++b) {
+      const long R = reach[level[i] * nlev + b];
+      const double re = pair_radius(re_i, radius_factor * levels[b]);
+      // The same expression as for_each_neighbor's cut at near_factor, so the near list holds
+      // exactly the pairs that pass it.
+      const double rn = pair_radius(out.near_factor * P.size[i], out.near_factor * levels[b]);
+      re2 = re * re, rn2 = rn * rn;  // rn <= re: near_factor <= radius_factor
+      std::array<long, 3> lo, hi;
+      for (int d = 0; d < 3; ++d) {
+        const long r = d < 2 || dz ? R : 0;
+        lo[d] = std::max(0L, ci[d] - r);
+        hi[d] = std::min(grid.n[d] - 1, ci[d] + r);
+      }
+      for (long z = lo[2]; z <= hi[2]; ++z)
+        for (long y = lo[1]; y <= hi[1]; ++y) {
+          const long row = b * nc + grid.index({lo[0], y, z}), row_end = row + hi[0] - lo[0] + 1;
+          if (!fluid_only) {
+            scan(start[row], start[row_end]);  // the row's cells are contiguous in the buckets
+            continue;
+          }
+          for (long c = row; c < row_end; ++c)
+            if (has_fluid[c]) scan(start[c], start[c + 1]);
+        }
+    }
+    // By local index: owned particles are sorted by cell, so the PPE rows of the owned
+    // neighbours come in increasing order (the assembly then has no row to sort), and the
+    // order, hence every sum over neighbours, is a function of the rank's particle order.
+    // Often sorted already: owned particles are sorted by cell and the cells are scanned in
+    // index order (1 rank, one level).
+    const auto found_end = found.begin() + static_cast<std::ptrdiff_t>(n_found);
+    if (!std::is_sorted(found.begin(), found_end)) std::sort(found.begin(), found_end);
+    out.index.insert(out.index.end(), found.begin(), found_end);
+    out.offset[i + 1] = out.index.size();
+    if (with_near) {
+      const auto near_end = found_near.begin() + static_cast<std::ptrdiff_t>(n_near);
+      if (!std::is_sorted(found_near.begin(), near_end)) std::sort(found_near.begin(), near_end);
+      out.near_index.insert(out.near_index.end(), found_near.begin(), near_end);
+      out.near_offset[i + 1] = out.near_index.size();
+    }
+  }
+  out.visited = visited;
+}
+
+}  // namespace mrmps

@@ -1,0 +1,387 @@
+/// @file ppe.cpp
+/// Pressure Poisson equation, Eq 9, in the symmetric mass-scaled form of the method notes.
+#include "mrmps/solver/ppe.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <tuple>
+#include <utility>
+#include <sstream>
+
+namespace mrmps {
+namespace {
+
+void check(PetscErrorCode ierr, const char* what) {
+  if (ierr) throw RunError(std::string("PETSc error in ") + what + " (code " + std::to_string(ierr) + ")");
+}
+
+/// Row scaling m_i / m_ref = (L_i / L_ref)^D: makes -m <lap> symmetric (method notes 3).
+inline double row_scale(const MpsModel& m, double L) { return m.mass(L) / m.rho; }
+
+}  // namespace
+
+/// BoomerAMG settings that are mrmps defaults (each overridable on the command line or in the
+/// case file). Measured on the 2D dam break, 13,304 particles, 60 steps, 1 rank
+/// (docs/performance.md): PETSc's defaults 1.36e5 particle-steps/s, 4.9 iterations; these
+/// 1.91e5 particle-steps/s, 6.9 iterations. A default is also left out when the user set the
+/// option of its third column, which PETSc reads before it and which it would override.
+struct HypreDefault {
+  const char* name;
+  const char* value;
+  const char* unless = nullptr;
+};
+constexpr const char* kRelaxAll = "-pressure_pc_hypre_boomeramg_relax_type_all";
+const HypreDefault kHypreDefaults[] = {
+    {"-pressure_pc_hypre_boomeramg_coarsen_type", "HMIS"},
+    {"-pressure_pc_hypre_boomeramg_agg_nl", "1"},
+    {"-pressure_pc_hypre_boomeramg_interp_type", "ext+i"},
+    {"-pressure_pc_hypre_boomeramg_P_max", "4"},
+    {"-pressure_pc_hypre_boomeramg_strong_threshold", "0.5"},
+    // One forward Gauss-Seidel sweep down the V-cycle and one backward sweep up it (still a
+    // symmetric preconditioner for CG), not PETSc's symmetric sweep both ways: half the
+    // smoothing for 3% more iterations (docs/performance.md, "Solver settings: the measurements").
+    {"-pressure_pc_hypre_boomeramg_relax_type_down", "SOR/Jacobi", kRelaxAll},
+    {"-pressure_pc_hypre_boomeramg_relax_type_up", "backward-SOR/Jacobi", kRelaxAll}};
+
+/// True when the options database has `name`.
+static bool option_set(const char* name) {
+  PetscBool set = PETSC_FALSE;
+  check(PetscOptionsHasName(nullptr, nullptr, name, &set), "PetscOptionsHasName");
+  return set;
+}
+
+/// Insert the BoomerAMG defaults the user did not set; returns the names inserted.
+static std::vector<std::string> insert_hypre_defaults() {
+  std::vector<std::string> inserted;
+  for (const HypreDefault& d : kHypreDefaults) {
+    if (option_set(d.name) || (d.unless && option_set(d.unless))) continue;
+    check(PetscOptionsSetValue(nullptr, d.name, d.value), "PetscOptionsSetValue");
+    inserted.push_back(d.name + 1);
+  }
+  return inserted;
+}
+
+/// Create the pressure KSP: prefix pressure_, CG + BoomerAMG, rtol 1e-8, nonzero initial
+/// guess; KSPSetFromOptions last, so that every default can be overridden.
+static KSP create_pressure_ksp(MPI_Comm comm) {
+  KSP ksp;
+  check(KSPCreate(comm, &ksp), "KSPCreate");
+  check(KSPSetOptionsPrefix(ksp, "pressure_"), "KSPSetOptionsPrefix");
+  check(KSPSetType(ksp, KSPCG), "KSPSetType");
+  PC pc;
+  check(KSPGetPC(ksp, &pc), "KSPGetPC");
+  check(PCSetType(pc, PCHYPRE), "PCSetType");
+  check(PCHYPRESetType(pc, "boomeramg"), "PCHYPRESetType");
+  check(KSPSetTolerances(ksp, 1e-8, 1e-50, 1e5, 1000), "KSPSetTolerances");
+  check(KSPSetInitialGuessNonzero(ksp, PETSC_TRUE), "KSPSetInitialGuessNonzero");
+  check(KSPSetFromOptions(ksp), "KSPSetFromOptions");
+  return ksp;
+}
+
+/// True when the KSP's preconditioner is hypre (BoomerAMG by default).
+static bool pc_is_hypre(KSP ksp) {
+  PC pc;
+  check(KSPGetPC(ksp, &pc), "KSPGetPC");
+  PetscBool hypre = PETSC_FALSE;
+  check(PetscObjectTypeCompare(reinterpret_cast<PetscObject>(pc), PCHYPRE, &hypre), "PetscObjectTypeCompare");
+  return hypre;
+}
+
+PressureSolver::PressureSolver(MPI_Comm comm, const PpeSettings& s, bool surface_hydrostatic, bool periodic)
+    : comm_(comm), s_(s), surface_hydrostatic_(surface_hydrostatic), periodic_(periodic), hypre_defaults_(insert_hypre_defaults()), ksp_(create_pressure_ksp(comm)),
+      hypre_(pc_is_hypre(ksp_)) {}
+
+PressureSolver::~PressureSolver() {
+  if (A_) MatDestroy(&A_);
+  if (Ap_) MatDestroy(&Ap_);
+  if (x_) VecDestroy(&x_);
+  if (b_) VecDestroy(&b_);
+  if (ksp_) KSPDestroy(&ksp_);
+}
+
+std::vector<std::string> PressureSolver::check_options() {
+  // A 1-row-per-rank identity: KSPSetUp reads the options of the KSP and its PC.
+  Mat A;
+  Vec x, b;
+  int r;
+  MPI_Comm_rank(comm_, &r);
+  const PetscInt rank = r;
+  check(MatCreateAIJ(comm_, 1, 1, PETSC_DETERMINE, PETSC_DETERMINE, 1, nullptr, 0, nullptr, &A), "MatCreateAIJ");
+  check(MatSetValue(A, rank, rank, 1.0, INSERT_VALUES), "MatSetValue");
+  check(MatAssemblyBegin(A, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
+  check(MatAssemblyEnd(A, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
+  check(MatCreateVecs(A, &x, &b), "MatCreateVecs");
+  check(VecSet(b, 1.0), "VecSet");
+  check(VecSet(x, 0.0), "VecSet");
+  // A throw-away KSP configured like the real one, so the real one keeps no trace of it.
+  KSP ksp = create_pressure_ksp(comm_);
+  check(KSPSetOperators(ksp, A, A), "KSPSetOperators");
+  check(KSPSetUp(ksp), "KSPSetUp");
+  check(KSPSolve(ksp, b, x), "KSPSolve");
+  KSPDestroy(&ksp);
+  MatDestroy(&A);
+  VecDestroy(&x);
+  VecDestroy(&b);
+  std::vector<std::string> unused;
+  PetscInt n;
+  char** names;
+  char** values;
+  check(PetscOptionsLeftGet(nullptr, &n, &names, &values), "PetscOptionsLeftGet");
+  for (PetscInt k = 0; k < n; ++k) {
+    const std::string name = names[k];
+    // Options that PETSc reads itself at finalisation or that only steer diagnostics.
+    static const char* later[] = {"log_view", "options_left", "malloc_dump", "malloc_debug", "log_summary",
+                                  "memory_view", "objects_dump", "history", "info", "log_trace",
+                                  "options_view", "options_monitor", "check_pointer_intensity"};
+    bool ok = false;
+    for (const char* l : later) ok = ok || name == l;
+    // Our BoomerAMG defaults are unused when another preconditioner is chosen.
+    for (const auto& d : hypre_defaults_) ok = ok || name == d;
+    if (!ok) unused.push_back("-" + name);
+  }
+  PetscOptionsLeftRestore(nullptr, &n, &names, &values);
+  return unused;
+}
+
+PetscInt PressureSolver::number_unknowns(Particles& P, const HaloPlan& halo) {
+  row_particle_.clear();
+  for (std::size_t i = 0; i < P.n_owned; ++i)
+    if (is_unknown_kind(P.kind[i], s_.walls_unknown) && !P.free_surface[i])
+      row_particle_.push_back(static_cast<int32_t>(i));
+  long long n = static_cast<long long>(row_particle_.size()), offset = 0, total = 0;
+  MPI_Exscan(&n, &offset, 1, MPI_LONG_LONG, MPI_SUM, comm_);
+  int rank = 0;
+  MPI_Comm_rank(comm_, &rank);
+  if (rank == 0) offset = 0;
+  MPI_Allreduce(&n, &total, 1, MPI_LONG_LONG, MPI_SUM, comm_);
+  row_begin_ = static_cast<PetscInt>(offset);
+  n_local_ = static_cast<PetscInt>(n);
+  n_global_ = static_cast<PetscInt>(total);
+  std::fill(P.ppe_row.begin(), P.ppe_row.end(), -1);
+  for (std::size_t k = 0; k < row_particle_.size(); ++k) P.ppe_row[row_particle_[k]] = row_begin_ + k;
+  halo.gather(P.ppe_row);
+  return n_global_;
+}
+
+namespace {
+
+/// Sort the entries [b, e) of a CSR row by column, carrying the values.
+void sort_row(std::vector<PetscInt>& j, std::vector<PetscScalar>& a, std::size_t b, std::size_t e,
+              std::vector<std::pair<PetscInt, PetscScalar>>& scratch) {
+  if (std::is_sorted(j.begin() + b, j.begin() + e)) return;
+  scratch.clear();
+  for (std::size_t k = b; k < e; ++k) scratch.emplace_back(j[k], a[k]);
+  std::sort(scratch.begin(), scratch.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  for (std::size_t k = b; k < e; ++k) std::tie(j[k], a[k]) = scratch[k - b];
+}
+
+/// Sum the values of equal columns in the sorted entries [b, end) and keep one entry each.
+void merge_duplicates(std::vector<PetscInt>& j, std::vector<PetscScalar>& a, std::size_t b) {
+  // Most rows have none (only pairs that meet directly and through a periodic image do).
+  const auto first = std::adjacent_find(j.begin() + static_cast<std::ptrdiff_t>(b), j.end());
+  if (first == j.end()) return;
+  std::size_t w = static_cast<std::size_t>(first - j.begin());
+  for (std::size_t k = w + 1; k < j.size(); ++k) {
+    if (j[k] == j[w]) {
+      a[w] += a[k];
+    } else {
+      ++w;
+      j[w] = j[k];
+      a[w] = a[k];
+    }
+  }
+  j.resize(w + 1);
+  a.resize(w + 1);
+}
+
+}  // namespace
+
+namespace {
+
+/// Empty `v`; when the last step's entries come within 5% of its capacity, reserve 1.25 times
+/// the larger of `upper_bound` and the last step's entries (the first steps compress the
+/// fluid, and the entries outgrow the first step's neighbours). Reserved pages are only
+/// touched as the rows fill, so a generous capacity costs address space, not memory. Growing
+/// by doubling while the rows filled made a second block each time the rows outgrew the
+/// first, and the peak RSS kept both: +2.9 MB at the second step on a 6k-particle rank
+/// (docs/performance.md, "Memory").
+template <class T>
+void clear_keeping_room(std::vector<T>& v, std::size_t upper_bound) {
+  const std::size_t last = v.size();
+  v.clear();
+  const std::size_t want = std::max(upper_bound, last);
+  if (v.capacity() < last + last / 20 || v.capacity() == 0) v.reserve(want + want / 4);
+}
+
+}  // namespace
+
+void SplitCsr::clear(PetscInt row_begin, PetscInt row_end, std::size_t upper_bound) {
+  begin_ = row_begin;
+  end_ = row_end;
+  di.assign(1, 0);
+  oi.assign(1, 0);
+  clear_keeping_room(dj, upper_bound);
+  clear_keeping_room(da, upper_bound);
+  clear_keeping_room(oj, upper_bound);
+  clear_keeping_room(oa, upper_bound);
+}
+
+void SplitCsr::end_row(PetscInt local_row, double diagonal, bool only_diagonal, bool merge) {
+  const std::size_t b = static_cast<std::size_t>(di.back());
+  if (only_diagonal) {
+    dj.resize(b);
+    da.resize(b);
+    oj.resize(static_cast<std::size_t>(oi.back()));
+    oa.resize(oj.size());
+  }
+  // Columns in increasing order, as PETSc's AIJ rows (and hypre's conversion) expect.
+  sort_row(dj, da, b, dj.size(), scratch_);
+  sort_row(oj, oa, static_cast<std::size_t>(oi.back()), oj.size(), scratch_);
+  // With a period under twice the pair radius a row meets a column twice (a particle and its
+  // image): one entry per column. (Never its own row: the period is at least the pair radius.)
+  if (merge) {
+    merge_duplicates(dj, da, b);
+    merge_duplicates(oj, oa, static_cast<std::size_t>(oi.back()));
+  }
+  const auto pos = std::lower_bound(dj.begin() + b, dj.end(), local_row) - dj.begin();
+  dj.insert(dj.begin() + pos, local_row);
+  da.insert(da.begin() + pos, diagonal);
+  di.push_back(static_cast<PetscInt>(dj.size()));
+  oi.push_back(static_cast<PetscInt>(oj.size()));
+}
+
+Mat SplitCsr::create(MPI_Comm comm, PetscInt n_global) {
+  // PETSc keeps pointers to the arrays (no copy): they must not change until MatDestroy.
+  const PetscInt n = end_ - begin_;
+  Mat A;
+  check(MatCreateMPIAIJWithSplitArrays(comm, n, n, n_global, n_global, di.data(), dj.data(), da.data(), oi.data(),
+                                       oj.data(), oa.data(), &A),
+        "MatCreateMPIAIJWithSplitArrays");
+  return A;
+}
+
+void PressureSolver::assemble(const MpsModel& m, const Particles& P, const NeighborList& nl,
+                              const std::vector<double>& div_v, double dt) {
+  const PpeSettings& s = s_;
+  // The last step's hierarchy and matrices go first, so they never coexist with the new ones
+  // (and the arrays of the matrices are free to be refilled).
+  if (hypre_) check(KSPReset(ksp_), "KSPReset");
+  if (A_) MatDestroy(&A_);
+  if (Ap_) MatDestroy(&Ap_);
+  if (x_) VecDestroy(&x_);
+  if (b_) VecDestroy(&b_);
+  // With ppe.preconditioner_radius (k_p < re_lap), a second, sparser matrix Ap keeps only the
+  // pairs closer than the pair radius at k_p: the same Laplacian weights, its diagonal their
+  // sum (Dirichlet neighbours included), so Ap is symmetric and diagonally dominant like A.
+  // BoomerAMG is built on Ap, CG iterates on A (docs/numerics.md, departure 9). Only for hypre:
+  // GAMG's smoothers on A with eigenvalue bounds from Ap report an indefinite preconditioner
+  // (measured: DIVERGED_INDEFINITE_PC at step 0).
+  const bool sparse_pc = hypre_ && s.preconditioner_radius > 0 && s.preconditioner_radius < m.re_lap_factor;
+  const PetscInt row_end = row_begin_ + n_local_;
+  // Entries of a row: at most its neighbours within re_lap (dummies and the free surface make none).
+  std::size_t entries_bound = 0;
+  for (PetscInt k = 0; k < n_local_; ++k) entries_bound += nl.count(row_particle_[k]);
+  a_rows_.clear(row_begin_, row_end, entries_bound);
+  p_rows_.clear(row_begin_, row_end, sparse_pc ? entries_bound : 0);
+  const double n0 = m.at_re.n0;
+  std::vector<double> rhs(n_local_);
+  // Row i reads sum_j a_ij (P_i - P_j) = -m_i src_i (Eq 9 with the Laplacian of Eq 8). With
+  // ppe.laplacian_reference: hydrostatic the Laplacian acts on P_d = P - rho g.r instead (the
+  // same reference as the gradient's), which adds sum_j a_ij rho g.(r_i - r_j) to the known
+  // side: 0 on a full symmetric stencil, where the Laplacian of a linear field vanishes, but
+  // not next to the free surface, where the stencil is cut and the Laplacian of P's hydrostatic
+  // part is not 0. There it raised the second row by 0.05 rho g l0 in the first steps, and the
+  // surface row climbed until 0.2 l0 above its place in a 3D tank (docs/numerics.md, "Surface level").
+  for (PetscInt k = 0; k < n_local_; ++k) {
+    const std::size_t i = row_particle_[k];
+    const double Li = P.size[i], scale = row_scale(m, Li), same_size = laplacian_same_size(m, Li);
+    double diag = 0, pdiag = 0, dirichlet = 0;
+    bool interface = false;  // a neighbour of another size: gamma_interface (section 2.2)
+    for_each_neighbor(m, P, nl, i, m.re_lap_factor, [&](int32_t j, const Pair& pr, double W, double) {
+      interface = interface || P.size[j] != Li;
+      if (s.walls_unknown && is_dummy(P.kind[j])) return;  // dummies are not in the PPE
+      const double a = scale * laplacian_coefficient(m, Li, P.size[j], W, same_size);
+      const bool pj = sparse_pc && pr.dist < pair_radius(s.preconditioner_radius * Li,
+                                                         s.preconditioner_radius * P.size[j]);
+      diag += a;
+      if (s.laplacian_hydrostatic) dirichlet -= a * m.rho * m.gravity.dot(pr.r);  // see above
+      if (pj) pdiag += a;
+      if (P.ppe_row[j] >= 0) {
+        a_rows_.add(P.ppe_row[j], -a);
+        if (pj) p_rows_.add(P.ppe_row[j], -a);
+      } else if (is_solid(P.kind[j]) ? !s.walls_unknown : surface_hydrostatic_) {
+        dirichlet += a * P.pressure[j];  // known solid or surface pressure; else the surface adds 0
+      }
+    });
+    // An isolated unknown with no PPE neighbour: P = 0.
+    const bool isolated = !(diag > 0);
+    const double a_diag = isolated ? 1.0 : diag;
+    a_rows_.end_row(k, a_diag, isolated, periodic_);
+    if (sparse_pc) p_rows_.end_row(k, pdiag > 0 ? pdiag : a_diag, isolated, periodic_);  // no near neighbour: A's
+    // Eq 9 source: velocity divergence and PND deviation, times -m_i.
+    const double gamma = interface ? s.gamma_interface : s.gamma;
+    const double src = s.divergence_relaxation * (1.0 - gamma) * m.rho / dt * div_v[i] -
+                       gamma * m.rho / (dt * dt) * (P.number_density[i] - n0) / n0;
+    rhs[k] = isolated ? 0.0 : -scale * src + dirichlet;
+  }
+  A_ = a_rows_.create(comm_, n_global_);
+  if (sparse_pc) Ap_ = p_rows_.create(comm_, n_global_);
+  check(MatCreateVecs(A_, &x_, &b_), "MatCreateVecs");
+  PetscScalar* b;
+  PetscScalar* x;
+  check(VecGetArray(b_, &b), "VecGetArray");
+  check(VecGetArray(x_, &x), "VecGetArray");
+  for (PetscInt k = 0; k < n_local_; ++k) {
+    b[k] = rhs[k];
+    x[k] = P.pressure[row_particle_[k]];
+  }
+  check(VecRestoreArray(b_, &b), "VecRestoreArray");
+  check(VecRestoreArray(x_, &x), "VecRestoreArray");
+}
+
+PpeStats PressureSolver::solve(Particles& P, long step) {
+  const PpeSettings& s = s_;
+  PpeStats st;
+  st.rows = n_global_;
+  for (std::size_t i = 0; i < P.n_owned; ++i)
+    if (P.ppe_row[i] < 0 && !(surface_hydrostatic_ && P.kind[i] == kFluid && P.free_surface[i])) P.pressure[i] = 0.0;
+  if (n_global_ == 0) {
+    st.reason = KSP_CONVERGED_RTOL;
+    return st;
+  }
+  // One KSP for the run (method notes 3: reused across steps, previous pressure as the
+  // initial guess). The preconditioner is rebuilt every step, since the particles and so the
+  // matrix change; for BoomerAMG assemble() has reset the KSP (KSPReset keeps its type and
+  // options, frees the old hierarchy and the sized work vectors). Other preconditioners
+  // (GAMG keeps the sizes of its inner solvers through KSPReset) get a fresh KSP, configured
+  // from the same defaults and options, when the number of unknowns changes.
+  if (!hypre_ && (n_local_ != solved_local_ || n_global_ != solved_global_)) {
+    check(KSPDestroy(&ksp_), "KSPDestroy");
+    ksp_ = create_pressure_ksp(comm_);
+  }
+  solved_local_ = n_local_;
+  solved_global_ = n_global_;
+  check(KSPSetOperators(ksp_, A_, Ap_ ? Ap_ : A_), "KSPSetOperators");
+  check(KSPSolve(ksp_, b_, x_), "KSPSolve");
+  check(KSPGetConvergedReason(ksp_, &st.reason), "KSPGetConvergedReason");
+  check(KSPGetIterationNumber(ksp_, &st.iterations), "KSPGetIterationNumber");
+  check(KSPGetResidualNorm(ksp_, &st.residual), "KSPGetResidualNorm");
+  if (st.reason < 0) {
+    std::ostringstream msg;
+    msg << "step " << step << ": pressure solve failed: " << KSPConvergedReasons[st.reason] << " after "
+        << st.iterations << " iterations (residual norm " << st.residual
+        << "); try other -pressure_ksp_* / -pressure_pc_* options or a smaller time step";
+    throw RunError(msg.str());
+  }
+  const PetscScalar* x;
+  check(VecGetArrayRead(x_, &x), "VecGetArrayRead");
+  for (PetscInt k = 0; k < n_local_; ++k) {
+    double p = x[k];
+    if (s.clamp_negative && p < 0) p = 0;
+    P.pressure[row_particle_[k]] = p;
+  }
+  check(VecRestoreArrayRead(x_, &x), "VecRestoreArrayRead");
+  return st;
+}
+
+}  // namespace mrmps
