@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """3D dam break (cases/dambreak_3d): wall pressure at P1 and P2 against Buchner (2002).
 
-usage: dambreak_3d.py OUTDIR [OUTDIR ...] [--validation DIR] [--out-prefix PATH] [--height 0.6]
+usage: dambreak_3d.py OUTDIR [OUTDIR ...] [--validation DIR] [--out-prefix PATH] [--height H] [--rho RHO]
 
 Reads OUTDIR/series.h5 (/probes/P1, /probes/P2) and the experimental series
 (buchner2002_dambreak2d_P{1,2}_trixiparticles.csv in --validation, default
@@ -10,7 +10,9 @@ probes, renders side views at t = 0.50 s and 0.76 s coloured by pressure, and pr
 peak pressures and peak times with their errors, raw and over a 10 ms running mean (MPS pressure is spiky; the
 experimental series is sampled every ~25 ms), and the arrival time (first tau where the
 running mean exceeds 0.05 rho g H). Writes <out-prefix>_pressure.png,
-<out-prefix>_snapshots.png and <out-prefix>.md (default prefix OUTDIR/dambreak_3d).
+<out-prefix>_snapshots.png and <out-prefix>.md (default prefix OUTDIR/dambreak_3d). H, rho and
+g are the first run's (OUTDIR/resolved.yaml: the initial water height, fluid.density,
+|fluid.gravity|) unless --height and --rho are given.
 
 With several OUTDIRs (an ensemble: runs of one case that differ only at round-off, e.g. in
 -pressure_ksp_rtol or the rank count), the table has a row per run and probe, then per probe
@@ -22,24 +24,21 @@ import argparse
 import os
 import sys
 
-import matplotlib
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from plot_fields import draw_particles, field_files  # noqa: E402
-from validation_series import (DEFAULT_VALIDATION, G, nearest_frame, peak, probe, read_csv,  # noqa: E402
-                               running_mean)
+from mrmps_post import case, fields, plotting, series, validation
+from mrmps_post.signals import peak, running_mean
 
 SMOOTH = 0.010  # s: running mean for the smoothed peaks
 ARRIVAL = 0.05  # P / (rho g H) that marks the arrival of the water at a probe
+SNAPSHOTS = (0.50, 0.76)  # s: the side views
 
 
 def probe_result(outdir, name, exp, scale_t, scale_p):
     """One run's signal at probe `name` and its peaks, against the experiment (te, pe)."""
     te, pe = exp
-    t, p = probe(os.path.join(outdir, "series.h5"), name)
+    g = series.read_series(outdir).probe(name)
+    t, p = g["time"], g["pressure"]
     r = {"tau": t * scale_t, "raw_series": p / scale_p, "mean_series": running_mean(t, p, SMOOTH) / scale_p}
     wet = r["mean_series"] > ARRIVAL
     r["arrival"] = float(r["tau"][np.argmax(wet)]) if wet.any() else float("nan")
@@ -84,16 +83,20 @@ def ensemble_rows(name, exp, results):
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("outdirs", nargs="+", metavar="OUTDIR")
-    ap.add_argument("--validation", default=DEFAULT_VALIDATION)
+    validation.add_option(ap)
     ap.add_argument("--out-prefix")
-    ap.add_argument("--height", type=float, default=0.6, help="water column height H [m]")
-    ap.add_argument("--rho", type=float, default=1000.0)
+    ap.add_argument("--height", type=float, help="water column height H [m] (default: the first run's)")
+    ap.add_argument("--rho", type=float, help="fluid density (default: the first run's)")
     a = ap.parse_args()
     prefix = a.out_prefix or os.path.join(a.outdirs[0], "dambreak_3d")
     for d in a.outdirs:
-        if not os.path.exists(os.path.join(d, "series.h5")):
-            sys.exit(f"dambreak_3d: no {os.path.join(d, 'series.h5')}")
-    scale_t, scale_p = np.sqrt(G / a.height), a.rho * G * a.height
+        if not series.has_series(d):
+            sys.exit(f"dambreak_3d: no {series.series_path(d)}")
+    run = case.read_case(a.outdirs[0])
+    height = a.height if a.height is not None else run.fluid_height()
+    rho = a.rho if a.rho is not None else run.density
+    scale_t, scale_p = np.sqrt(run.g / height), rho * run.g * height
+    plt = plotting.pyplot()
     several = len(a.outdirs) > 1
     run_name = [os.path.basename(os.path.normpath(d)) for d in a.outdirs]
 
@@ -103,7 +106,7 @@ def main():
             "|---|---|---|---|---|---|---|---|---|---|---|"]
     summary = []
     for ax, name in zip(axes, ("P1", "P2")):
-        _, d = read_csv(os.path.join(a.validation, f"buchner2002_dambreak2d_{name}_trixiparticles.csv"))
+        d = validation.read_table(a.validation, f"buchner2002_dambreak2d_{name}_trixiparticles.csv").rows
         exp = (d[:, 0], d[:, 1])
         results = [probe_result(o, name, exp, scale_t, scale_p) for o in a.outdirs]
         ax.plot(exp[0], exp[1], "k.", ms=4, label=f"Buchner (2002), {name}")
@@ -130,14 +133,13 @@ def main():
     fig.savefig(prefix + "_pressure.png", dpi=130)
     plt.close(fig)
 
-    files = field_files(a.outdirs[0])
-    if files:
+    frames = fields.frames(a.outdirs[0])
+    if frames:
         fig, axes = plt.subplots(2, 1, figsize=(9, 5.5))
         pc = None
-        for ax, t in zip(axes, (0.50, 0.76)):
-            fr = nearest_frame(a.outdirs[0], t)
-            pc = draw_particles(ax, fr["position"], fr["kind"], fr["size"], fr["pressure"],
-                                clim=(0, 0.5 * scale_p), cmap="jet")
+        for ax, t in zip(axes, SNAPSHOTS):
+            fr = fields.read_frame(fields.nearest(frames, t).path, ("position", "kind", "size", "pressure"))
+            pc = plotting.draw_frame(ax, fr, clim=(0, 0.5 * scale_p), cmap="jet")
             ax.set_title(f"t = {fr['time']:.2f} s (side view x-z, fluid)", fontsize=9)
         fig.colorbar(pc, ax=axes, label="pressure (Pa)", shrink=0.8)
         fig.savefig(prefix + "_snapshots.png", dpi=130)
@@ -149,7 +151,7 @@ def main():
     print(table)
     with open(prefix + ".md", "w") as f:
         f.write(table + "\n")
-    print(f"figures: {prefix}_pressure.png" + (f", {prefix}_snapshots.png" if files else ""))
+    print(f"figures: {prefix}_pressure.png" + (f", {prefix}_snapshots.png" if frames else ""))
 
 
 if __name__ == "__main__":

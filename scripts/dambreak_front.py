@@ -1,11 +1,11 @@
 #!/usr/bin/python3
 """Surge-front position of a 2D dam-break run vs. experiments / reference MPS.
 
-usage: dambreak_front.py OUTDIR [--validation DIR] [--column-width 0.146]
-                         [--out-prefix PATH] [--check TOL]
+usage: dambreak_front.py OUTDIR [--validation DIR] [--column-width L]
+                         [--out-prefix PATH] [--check TOL] [--check-sets KEYS]
 
-Set-up assumed: water column of width L against the left inner wall x = 0,
-floor at y = 0, flow towards +x.
+Set-up assumed: water column against the left inner wall x = 0, floor at y = 0, flow
+towards +x. L defaults to the width of the run's first fluid box (OUTDIR/resolved.yaml).
 
 Front rule (robust against splash): take the fluid particles (kind 0) whose
 centre lies in the floor band y < 2*s (s = median fluid particle `size`), sort
@@ -30,16 +30,12 @@ else prints PASS.
 Always exits 1 if the run has < 5 output files or does not reach T = 2.5.
 """
 import argparse
-import glob
 import os
-import re
 import sys
 
-import matplotlib
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-import h5py  # noqa: E402
+import numpy as np
+
+from mrmps_post import case, fields, plotting, validation
 
 G = 9.81
 T_LO, T_HI = 0.5, 2.5
@@ -61,14 +57,9 @@ DATASETS = [
 ]
 
 
-def field_files(outdir):
-    files = glob.glob(os.path.join(outdir, "fields", "*.h5"))
-    return sorted(f for f in files if re.fullmatch(r"\d{6}\.h5", os.path.basename(f)))
-
-
 def front_position(pos, kind, size):
     """x_front by the connected-floor-chain rule (see module docstring); nan if no fluid."""
-    fluid = kind == 0
+    fluid = kind == fields.FLUID
     if not np.any(fluid):
         return np.nan
     s = float(np.median(size[fluid]))
@@ -81,42 +72,44 @@ def front_position(pos, kind, size):
     return float(xf[gaps[0]] if gaps.size else xf[-1])
 
 
-def load_csv(path, tcol, zcol):
-    a = np.genfromtxt(path, delimiter=",", names=True, dtype=float)
-    return np.atleast_1d(a[tcol]), np.atleast_1d(a[zcol])
+def front_series(outdir):
+    """(t, x_front) of every field file, in time order."""
+    t, xfront = [], []
+    for f in fields.field_files(outdir):
+        d = fields.read_frame(f, ("position", "kind", "size"))
+        t.append(d["time"])
+        xfront.append(front_position(np.asarray(d["position"], float).reshape(-1, 3),
+                                     np.asarray(d["kind"]).astype(int), np.asarray(d["size"], float)))
+    t, xfront = np.asarray(t), np.asarray(xfront)
+    order = np.argsort(t, kind="stable")
+    return t[order], xfront[order]
+
+
+def column_width(outdir):
+    """Width along x of the run's first fluid box (the water column)."""
+    return float(case.read_case(outdir).column().size[0])
 
 
 def main(argv=None):
-    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("outdir")
-    ap.add_argument("--validation", default=os.path.join(root, "..", "shared", "validation"))
-    ap.add_argument("--column-width", type=float, default=0.146, help="L [m]")
+    validation.add_option(ap)
+    ap.add_argument("--column-width", type=float, help="L [m] (default: from OUTDIR/resolved.yaml)")
     ap.add_argument("--out-prefix", help="default OUTDIR/front")
     ap.add_argument("--check", type=float, metavar="TOL")
     ap.add_argument("--check-sets", default="mm225,k95",
                     help="comma-separated data-set keys checked by --check: mm225, mm1125, k95, ko96")
     a = ap.parse_args(argv)
-    L = a.column_width
     prefix = a.out_prefix or os.path.join(a.outdir, "front")
 
-    files = field_files(a.outdir)
+    files = fields.field_files(a.outdir)
     if len(files) < 5:
         print(f"dambreak_front: FAIL: only {len(files)} output file(s) in {a.outdir}/fields "
               f"(need >= 5)", file=sys.stderr)
         return 1
+    L = a.column_width if a.column_width is not None else column_width(a.outdir)
 
-    t, xfront = [], []
-    for f in files:
-        with h5py.File(f, "r") as h:
-            t.append(float(h.attrs["time"]))
-            xfront.append(front_position(np.asarray(h["position"][()], float).reshape(-1, 3),
-                                         np.asarray(h["kind"][()]).astype(int),
-                                         np.asarray(h["size"][()], float)))
-    t = np.asarray(t)
-    xfront = np.asarray(xfront)
-    order = np.argsort(t, kind="stable")
-    t, xfront = t[order], xfront[order]
+    t, xfront = front_series(a.outdir)
     ok = np.isfinite(xfront)
     T = t[ok] * np.sqrt(2.0 * G / L)
     Z = xfront[ok] / L
@@ -133,11 +126,13 @@ def main(argv=None):
         ap.error("unknown --check-sets keys: " + ", ".join(sorted(unknown)))
     for key, label, fname, tc, zc, is_exp, checked in DATASETS:
         checked = key in check_sets
-        path = os.path.join(a.validation, fname)
-        if not os.path.isfile(path):
-            print(f"dambreak_front: warning: missing validation file {path}", file=sys.stderr)
+        try:
+            table = validation.read_table(a.validation, fname)
+        except FileNotFoundError:
+            print(f"dambreak_front: warning: missing validation file {validation.path(a.validation, fname)}",
+                  file=sys.stderr)
             continue
-        Tr, Zr = load_csv(path, tc, zc)
+        Tr, Zr = table.column(tc), table.column(zc)
         refs[key] = (label, Tr, Zr, is_exp)
         sel = (Tr >= T_LO) & (Tr <= T_HI) & (Tr >= Tmin) & (Tr <= Tmax)
         if not np.any(sel):
@@ -161,6 +156,7 @@ def main(argv=None):
         fh.write(table)
 
     # Plot
+    plt = plotting.pyplot()
     fig, ax = plt.subplots(figsize=(7, 5), dpi=150)
     ax.axvspan(T_LO, T_HI, color="0.9", zorder=0, label=f"comparison window")
     ax.plot(T, Z, "-", color="C0", lw=2, label="mrmps", zorder=3)

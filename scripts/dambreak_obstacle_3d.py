@@ -7,8 +7,11 @@ Reads OUTDIR/series.h5 (/probes/P1..P8, /gauges/H1..H4) and the experimental ser
 --validation (default ../shared/validation beside the repository):
 marin_spheric2_pressure_P1-P8_fullrate_0-2s.csv (peaks before 2 s), ..._every5th.csv (after),
 marin_spheric2_heights_every10th.csv (columns named by the gauge's x, GEOMETRY.md).
-When series.h5 has no gauges (a run of a case file without them), the heights are computed
-from the field files with the solver's definition (validation_series.gauge_level).
+The run's probes and gauges are compared by name (P1..P8 as in the pressure files) and by x
+(each experimental height column with the run's gauge nearest to its x, OUTDIR/resolved.yaml).
+When series.h5 has no gauges, the heights are computed from the field files with the solver's
+definition (mrmps_post.gauges.gauge_level), at the run's gauges or, for a case without
+gauges, at the experiment's x on the tank's centre line (named H1.. in order of x).
 
 Writes <prefix>_pressure.png (P1..P8 against t), <prefix>_heights.png (H1..H4),
 <prefix>_snapshots.png (side views of the central slice coloured by pressure) and <prefix>.md (peak pressure and
@@ -19,82 +22,97 @@ import argparse
 import os
 import sys
 
-import h5py
-import matplotlib
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from plot_fields import draw_particles, field_files  # noqa: E402
-from validation_series import (DEFAULT_VALIDATION, G, gauge, gauge_level, nearest_frame, peak, probe,  # noqa: E402
-                               read_csv, running_mean)
+from mrmps_post import case, fields, plotting, series, validation
+from mrmps_post.gauges import gauge_level
+from mrmps_post.signals import peak, running_mean
 
-PROBES = [f"P{k}" for k in range(1, 9)]
-GAUGES = {"H1": 0.496, "H2": 0.992, "H3": 1.488, "H4": 2.638}  # x [m], GEOMETRY.md; y = 0.5
-GAUGE_Y = 0.5
 SMOOTH = 0.010  # s: running mean for the smoothed peaks (MPS pressure is spiky)
+SLICE = 0.2  # m: half-width in y of the snapshots' slice, about the tank's centre line
+VIEW_TOP = 0.7  # m: top of the snapshots
 
 
 def experiment_pressure(vdir):
     """t and {probe: pressure}: the full-rate file up to 2 s, then every 5th row."""
-    _, full = read_csv(os.path.join(vdir, "marin_spheric2_pressure_P1-P8_fullrate_0-2s.csv"))
-    names, sparse = read_csv(os.path.join(vdir, "marin_spheric2_pressure_P1-P8_every5th.csv"))
-    d = np.vstack([full, sparse[sparse[:, 0] > full[:, 0].max()]])
-    return d[:, 0], {n.split("_")[0]: d[:, i] for i, n in enumerate(names) if i > 0}
+    full = validation.read_table(vdir, "marin_spheric2_pressure_P1-P8_fullrate_0-2s.csv").rows
+    sparse = validation.read_table(vdir, "marin_spheric2_pressure_P1-P8_every5th.csv")
+    d = np.vstack([full, sparse.rows[sparse.rows[:, 0] > full[:, 0].max()]])
+    return d[:, 0], {n.split("_")[0]: d[:, i] for i, n in enumerate(sparse.names) if i > 0}
 
 
 def experiment_heights(vdir):
-    names, d = read_csv(os.path.join(vdir, "marin_spheric2_heights_every10th.csv"))
-    out = {}
-    for i, n in enumerate(names[1:], start=1):  # 'H_x0.496_m(file_H3)': by x, not by file label
-        x = float(n.split("_x")[1].split("_m")[0])
-        name = min(GAUGES, key=lambda g: abs(GAUGES[g] - x))
-        out[name] = d[:, i]
-    return d[:, 0], out
+    """t and {x [m]: height}: the columns are named by the gauge's x ('H_x0.496_m(file_H3)'),
+    not by the file's labels (SOURCES.md)."""
+    d = validation.read_table(vdir, "marin_spheric2_heights_every10th.csv")
+    return d.rows[:, 0], {float(n.split("_x")[1].split("_m")[0]): d.rows[:, i] for i, n in enumerate(d.names) if i > 0}
 
 
-def heights_from_fields(outdir):
-    """{gauge: (t, height)} from the field files (solver definition; floor z = 0)."""
+def gauge_points(run, xs):
+    """{name: horizontal point} of the gauge compared with each experimental x: the run's gauge
+    nearest to that x, or H1.. at that x on the tank's centre line when the case has none."""
+    if run.gauges:
+        names = [min(run.gauges, key=lambda g: abs(run.gauges[g][0] - x)) for x in xs]
+        return {g: run.gauges[g] for g in names}
+    y = float(run.tank.centre[1])
+    return {f"H{k + 1}": np.array([x, y]) for k, x in enumerate(xs)}
+
+
+def heights_from_fields(outdir, points, floor):
+    """{gauge: (t, height)} from the field files (solver definition)."""
     rows = []
-    for f in field_files(outdir):
-        with h5py.File(f, "r") as h:
-            pos, kind, size = h["position"][:].reshape(-1, 3), h["kind"][:], h["size"][:]
-            rows.append([float(h.attrs["time"])] +
-                        [gauge_level(pos, kind, size, (x, GAUGE_Y), 0.0) for x in GAUGES.values()])
+    for f in fields.field_files(outdir):
+        d = fields.read_frame(f, ("position", "kind", "size"))
+        pos = d["position"].reshape(-1, 3)
+        rows.append([d["time"]] + [gauge_level(pos, d["kind"], d["size"], p, floor) for p in points.values()])
     r = np.array(rows)
-    return {g: (r[:, 0], r[:, 1 + k]) for k, g in enumerate(GAUGES)}
+    return {g: (r[:, 0], r[:, 1 + k]) for k, g in enumerate(points)}
+
+
+def run_heights(outdir, sim, points, floor):
+    """({gauge: (t, height)}, source): series.h5's gauges, else computed from the field files."""
+    found = {g: sim.get("gauges", g) for g in points}
+    if all(v is not None for v in found.values()):
+        return {g: (v["time"], v["height"]) for g, v in found.items()}, "series.h5 /gauges"
+    return heights_from_fields(outdir, points, floor), "field files (the solver's gauge definition, every field output)"
+
+
+def finish_panel(ax, ylabel):
+    ax.set_ylabel(ylabel)
+    ax.legend(fontsize=7, loc="upper right")
+    ax.grid(alpha=0.3)
 
 
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("outdir")
-    ap.add_argument("--validation", default=DEFAULT_VALIDATION)
+    validation.add_option(ap)
     ap.add_argument("--out-prefix")
     a = ap.parse_args()
     prefix = a.out_prefix or os.path.join(a.outdir, "dambreak_obstacle_3d")
-    series = os.path.join(a.outdir, "series.h5")
-    if not os.path.exists(series):
-        sys.exit(f"dambreak_obstacle_3d: no {series}")
+    if not series.has_series(a.outdir):
+        sys.exit(f"dambreak_obstacle_3d: no {series.series_path(a.outdir)}")
     run = os.path.basename(os.path.normpath(a.outdir))
+    geo = case.read_case(a.outdir)
+    s = series.read_series(a.outdir)
+    plt = plotting.pyplot()
 
     # Pressure at P1..P8.
     te, pe = experiment_pressure(a.validation)
-    sim = {n: probe(series, n) for n in PROBES}
+    probes = list(pe)
+    sim = {n: (s.probe(n)["time"], s.probe(n)["pressure"]) for n in probes}
     t_end = max(t.max() for t, _ in sim.values())
     tmax = min(t_end, te.max())
     fig, axes = plt.subplots(4, 2, figsize=(11, 10), sharex=True)
     rows = ["| probe | exp. peak [Pa] | exp. t [s] | mrmps peak [Pa] | mrmps t [s] | peak error | t error | "
             f"exp. {1000 * SMOOTH:.0f} ms mean peak | mrmps {1000 * SMOOTH:.0f} ms mean peak | error |",
             "|---|---|---|---|---|---|---|---|---|---|"]
-    for ax, n in zip(axes.T.ravel(), PROBES):
+    for ax, n in zip(axes.T.ravel(), probes):
         t, p = sim[n]
         we = te <= tmax
         ax.plot(te[we], pe[n][we], "k-", lw=0.6, label=f"experiment {n}")
         ax.plot(t, p, "r-", lw=0.6, alpha=0.8, label=f"mrmps {n}")
-        ax.set_ylabel("P [Pa]")
-        ax.legend(fontsize=7, loc="upper right")
-        ax.grid(alpha=0.3)
+        finish_panel(ax, "P [Pa]")
         ep, et = peak(te, pe[n], 0, tmax)
         sp, st = peak(t, p, 0, tmax)
         eps, _ = peak(te, running_mean(te, pe[n], SMOOTH), 0, tmax)
@@ -112,27 +130,24 @@ def main():
     plt.close(fig)
 
     # Heights at H1..H4.
-    th, he = experiment_heights(a.validation)
-    sim_h = {g: gauge(series, g) for g in GAUGES}
-    source = "series.h5 /gauges"
-    if any(v is None for v in sim_h.values()):
-        sim_h = heights_from_fields(a.outdir)
-        source = "field files (the solver's gauge definition, every field output)"
+    th, he_x = experiment_heights(a.validation)
+    points = gauge_points(geo, list(he_x))
+    he = dict(zip(points, he_x.values()))
+    gx = {g: float(p[0]) for g, p in points.items()}
+    sim_h, source = run_heights(a.outdir, s, points, float(geo.tank.min[geo.vertical]))
     fig, axes = plt.subplots(4, 1, figsize=(9, 9), sharex=True)
     hrows = ["| gauge | x [m] | samples | RMS error [m] | exp. max [m] | RMS / exp. max | mean error [m] |",
              "|---|---|---|---|---|---|---|"]
-    for ax, g in zip(axes, GAUGES):
+    for ax, g in zip(axes, points):
         t, h = sim_h[g]
         w = th <= tmax
-        ax.plot(th[w], he[g][w], "k-", lw=0.8, label=f"experiment {g} (x = {GAUGES[g]})")
+        ax.plot(th[w], he[g][w], "k-", lw=0.8, label=f"experiment {g} (x = {gx[g]:g})")
         ax.plot(t, h, "r.-", lw=0.6, ms=2, label=f"mrmps {g}")
-        ax.set_ylabel("height [m]")
-        ax.legend(fontsize=7, loc="upper right")
-        ax.grid(alpha=0.3)
+        finish_panel(ax, "height [m]")
         inside = t <= th.max()
         diff = h[inside] - np.interp(t[inside], th, he[g])
         rms, emax = float(np.sqrt(np.mean(diff ** 2))), float(he[g][w].max())
-        hrows.append(f"| {g} | {GAUGES[g]} | {inside.sum()} | {rms:.4f} | {emax:.3f} | {100 * rms / emax:.0f}% | "
+        hrows.append(f"| {g} | {gx[g]:g} | {inside.sum()} | {rms:.4f} | {emax:.3f} | {100 * rms / emax:.0f}% | "
                      f"{diff.mean():+.4f} |")
     axes[-1].set_xlabel("t [s]")
     axes[-1].set_xlim(0, tmax)
@@ -141,25 +156,28 @@ def main():
     fig.savefig(prefix + "_heights.png", dpi=120)
     plt.close(fig)
 
-    # Snapshots: side views of the slice |y - 0.5| <= 0.2 m (through the box and the probes,
-    # y = 0.471), coloured by pressure.
-    files = field_files(a.outdir)
-    if files:
-        times = [t for t in (0.3, 0.45, 0.6, 1.0, 1.5, 2.0) if t <= t_end + 1e-9][:4]
+    # Snapshots: side views of the slice |y - centre| <= SLICE (through the box and the probes),
+    # coloured by pressure; only the times the run reached.
+    frames = fields.frames(a.outdir)
+    times = [t for t in (0.3, 0.45, 0.6, 1.0, 1.5, 2.0) if t <= t_end + 1e-9][:4]
+    if frames and times:
         fig, axes = plt.subplots(len(times), 1, figsize=(10, 1.9 * len(times) + 0.8), constrained_layout=True)
         axes = np.atleast_1d(axes)
         pc = None
+        centre = float(geo.tank.centre[1])
+        box = geo.obstacles[0] if geo.obstacles else None
         for ax, t in zip(axes, times):
-            fr = nearest_frame(a.outdir, t)
+            fr = fields.read_frame(fields.nearest(frames, t).path, ("position", "kind", "size", "pressure"))
             pos = fr["position"].reshape(-1, 3)
-            s = np.abs(pos[:, 1] - GAUGE_Y) <= 0.2
-            pc = draw_particles(ax, pos[s], fr["kind"][s], fr["size"][s], fr["pressure"][s], clim=(0, 6000),
-                                cmap="jet", limits=False)
-            ax.add_patch(plt.Rectangle((0.66, 0.0), 0.16, 0.16, fc="none", ec="k", lw=1.2))  # the box
-            ax.set_xlim(0, 3.24)
-            ax.set_ylim(0, 0.7)
-            ax.set_title(f"t = {fr['time']:.2f} s: side view x-z of the fluid with |y - 0.5| <= 0.2 m, box outlined",
-                         fontsize=9)
+            sel = np.abs(pos[:, 1] - centre) <= SLICE
+            pc = plotting.draw_particles(ax, pos[sel], fr["kind"][sel], fr["size"][sel], fr["pressure"][sel],
+                                         clim=(0, 6000), cmap="jet", limits=False)
+            if box is not None:
+                ax.add_patch(plt.Rectangle((box.min[0], box.min[2]), box.size[0], box.size[2], fc="none", ec="k", lw=1.2))
+            ax.set_xlim(geo.tank.min[0], geo.tank.max[0])
+            ax.set_ylim(geo.tank.min[2], VIEW_TOP)
+            ax.set_title(f"t = {fr['time']:.2f} s: side view x-z of the fluid with |y - {centre:g}| <= {SLICE:g} m, "
+                         "box outlined", fontsize=9)
         fig.colorbar(pc, ax=list(axes), label="pressure (Pa)", shrink=0.8)
         fig.savefig(prefix + "_snapshots.png", dpi=120)
         plt.close(fig)
@@ -170,7 +188,8 @@ def main():
     print(text)
     with open(prefix + ".md", "w") as f:
         f.write(text)
-    print(f"figures: {prefix}_pressure.png, {prefix}_heights.png, {prefix}_snapshots.png")
+    print(f"figures: {prefix}_pressure.png, {prefix}_heights.png" +
+          (f", {prefix}_snapshots.png" if frames and times else ""))
 
 
 if __name__ == "__main__":

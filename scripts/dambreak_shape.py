@@ -9,49 +9,43 @@ next to an empty cell) and prints its mean and largest value (m and in % of the 
 H), and the reach of each surface along the floor. --check C exits 1 when a mean exceeds C H.
 
   /usr/bin/python3 scripts/dambreak_shape.py OUTDIR [--validation ../shared/validation]
-      [--times 0.1,0.2,0.3,0.4] [--height 0.292] [--plot FILE] [--out FILE.md] [--check C]
+      [--times 0.1,0.2,0.3,0.4] [--height H] [--plot FILE] [--out FILE.md] [--check C]
 
-Set-up assumed: column against the left wall x = 0, floor y = 0 (cases/dambreak_2d.yaml).
+Set-up assumed: column against the left wall x = 0, floor y = 0 (cases/dambreak_2d.yaml). H
+defaults to the height of the run's initial water (OUTDIR/resolved.yaml).
 """
 import argparse
-import glob
-import os
 import sys
 
-import h5py
 import numpy as np
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-DEFAULT_VALIDATION = os.path.normpath(os.path.join(HERE, "..", "..", "shared", "validation"))
+from mrmps_post import case, fields, plotting, validation
+
 REFERENCE = "koshizuka_oka_1996_surface_shape_openmps.csv"
 
 
-def read_reference(path):
-    if not os.path.exists(path):
-        sys.exit(f"dambreak_shape: {path} not found (give --validation DIR)")
-    d = np.genfromtxt(path, delimiter=",", names=True)
+def read_reference(directory):
+    """{t: outline points (n x 2) [m]} of the reference file (its x and z are in cm)."""
+    try:
+        d = validation.read_table(directory, REFERENCE)
+    except FileNotFoundError as e:
+        sys.exit(f"dambreak_shape: {e}")
+    t_s, x, z = d.column("t_s"), d.column("x_cm"), d.column("z_cm")
     out = {}
-    for t in np.unique(d["t_s"]):
-        m = d["t_s"] == t
-        out[round(float(t), 6)] = np.column_stack([d["x_cm"][m], d["z_cm"][m]]) * 1e-2  # cm -> m
+    for t in np.unique(t_s):
+        m = t_s == t
+        out[round(float(t), 6)] = np.column_stack([x[m], z[m]]) * 1e-2  # cm -> m
     return out
 
 
 def nearest_field(outdir, t):
-    files = sorted(glob.glob(outdir + "/fields/[0-9]*.h5"))
-    if not files:
+    """(time, fluid positions, solid positions, fluid sizes) of the field file nearest to t."""
+    try:
+        fr = fields.read_nearest(outdir, t, ("kind", "position", "size"))
+    except FileNotFoundError:
         sys.exit(f"dambreak_shape: no field output in {outdir}/fields")
-    best = None
-    for f in files:
-        with h5py.File(f, "r") as h:
-            tf = float(h.attrs["time"])
-        if best is None or abs(tf - t) < abs(best[0] - t):
-            best = (tf, f)
-    with h5py.File(best[1], "r") as h:
-        kind = h["kind"][:]
-        x = h["position"][:]
-        fl = kind == 0
-        return best[0], x[fl], x[~fl], h["size"][:][fl]
+    fl = fr["kind"] == fields.FLUID
+    return fr["time"], fr["position"][fl], fr["position"][~fl], fr["size"][fl]
 
 
 def outline(x, solids, size):
@@ -79,15 +73,17 @@ def outline(x, solids, size):
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("outdir")
-    ap.add_argument("--validation", default=DEFAULT_VALIDATION)
+    validation.add_option(ap)
     ap.add_argument("--times", default="0.1,0.2,0.3,0.4")
-    ap.add_argument("--height", type=float, default=0.292, help="initial column height [m]")
+    ap.add_argument("--height", type=float, help="initial column height [m] (default: from OUTDIR/resolved.yaml)")
     ap.add_argument("--plot")
     ap.add_argument("--out", help="write the table (markdown) here too")
     ap.add_argument("--time-tol", type=float, default=0.005, help="largest |output time - t| [s]")
     ap.add_argument("--check", type=float, help="exit 1 if a mean distance exceeds CHECK times H")
     a = ap.parse_args()
-    ref = read_reference(os.path.join(a.validation, REFERENCE))
+    if a.height is None:
+        a.height = case.read_case(a.outdir).fluid_height()
+    ref = read_reference(a.validation)
     try:
         times = [round(float(t), 6) for t in a.times.split(",")]
     except ValueError:
@@ -123,9 +119,7 @@ def main():
         with open(a.out, "w") as f:
             f.write(text + "\n")
     if a.plot:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
+        plt = plotting.pyplot()
         top = max(0.3, max(r[:, 1].max() for _, _, _, r in panels) + 0.02)
         right = max(max(x[:, 0].max() for _, _, x, _ in panels), max(r[:, 0].max() for *_, r in panels)) + 0.01
         ncol = 2 if len(panels) > 2 else 1

@@ -3,16 +3,17 @@
 
 usage: obstacle_2d.py RUNS_DIR [--docs DIR]
 
-RUNS_DIR holds uni_fine/, uni_coarse/, multi/ (outputs) and <case>.log (solver logs: the
-summary gives steps, wall and CPU time).
+RUNS_DIR holds uni_fine/, uni_coarse/, multi/ (outputs) and <case>.log (solver logs); steps,
+wall and CPU time come from each run's summary.json, or from its log. The tank and the
+obstacle are each run's (resolved.yaml).
 
 Measures, per run:
 - surge front at 0.1 s and 0.2 s: the largest x of the fluid connected to the bulk, i.e. of
   the connected component (particles closer than 1.5 x their mean size) that holds the
   particle nearest the bottom-left corner; drops and splashes that separated are ignored;
-- water height at the obstacle (x in [0.292, 0.316]): the highest particle of that component
+- water height at the obstacle (x over its top): the highest particle of that component
   above the obstacle, at 0.2 s and 0.3 s;
-- CPU time: the solver's `CPU time:` line (user + system of all ranks, core-seconds), and
+- CPU time: the solver's CPU time (user + system of all ranks, core-seconds), and
   relative to Uni-Fine; wall time x ranks is in the table too;
 - the front at every output from 0.05 s to 0.3 s, and its RMS and largest difference from
   Uni-Fine's over that window, printed under the table: after 0.15 s the front is the tip of
@@ -23,40 +24,29 @@ DOCS/dambreak_obstacle_2d_sizes.png (initial sizes of Multi, as the paper's Fig.
 DOCS/dambreak_obstacle_2d_table.md, and prints the table.
 """
 import argparse
-import glob
 import os
-import re
 from collections import deque
 
-import h5py
-import matplotlib
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-from matplotlib.collections import PolyCollection  # noqa: E402
-import numpy as np  # noqa: E402
+import numpy as np
 
-import sys  # noqa: E402
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from plot_fields import draw_particles, squares  # noqa: E402
+from mrmps_post import case, fields, plotting, summary
 
 CASES = [("uni_fine", "Uni-Fine 0.002"), ("uni_coarse", "Uni-Coarse 0.008"), ("multi", "Multi 0.002/0.004/0.008")]
-OBSTACLE = (0.292, 0.316, 0.048)
-TANK = 0.584
-XLIM, YLIM = (-0.03, TANK + 0.03), (-0.03, 0.35)  # walls included
+MARGIN = 0.03  # m: the views extend this far past the tank's inner faces (walls included)
+VIEW_TOP = 0.35  # m: top of the views
 
 
 def frame_at(outdir, t):
     """The field file whose time is nearest t, and its data."""
-    best = None
-    for f in glob.glob(os.path.join(outdir, "fields", "[0-9]*.h5")):
-        with h5py.File(f, "r") as h:
-            dt = abs(float(h.attrs["time"]) - t)
-        if best is None or dt < best[0]:
-            best = (dt, f)
-    if best is None:
+    try:
+        return fields.read_nearest(outdir, t, ("position", "pressure", "kind", "size"))
+    except FileNotFoundError:
         raise SystemExit(f"no output in {outdir}")
-    with h5py.File(best[1], "r") as h:
-        return {k: h[k][:] for k in ("position", "pressure", "kind", "size")} | {"time": float(h.attrs["time"])}
+
+
+def view(geo):
+    """(x limits, y limits) of the figures."""
+    return (geo.tank.min[0] - MARGIN, geo.tank.max[0] + MARGIN), (geo.tank.min[1] - MARGIN, VIEW_TOP)
 
 
 def bulk(x, s):
@@ -84,13 +74,14 @@ def bulk(x, s):
 
 def measures(outdir):
     m = {}
+    obstacle = case.read_case(outdir).obstacles[0]
     for t in (0.1, 0.2, 0.3):
         fr = frame_at(outdir, t)
-        fl = fr["kind"] == 0
+        fl = fr["kind"] == fields.FLUID
         x, s = fr["position"][fl][:, :2], fr["size"][fl]
         b = bulk(x, s)
         m[f"front_{t}"] = front(x, b)
-        over = b[(x[b, 0] >= OBSTACLE[0]) & (x[b, 0] <= OBSTACLE[1])]
+        over = b[(x[b, 0] >= obstacle.min[0]) & (x[b, 0] <= obstacle.max[0])]
         m[f"height_{t}"] = x[over, 1].max() if len(over) else float("nan")
     return m
 
@@ -103,39 +94,34 @@ def front(x, b):
 def front_history(outdir, t0=0.05, t1=0.3):
     """(times, front x) of every output in [t0, t1], the front as in measures()."""
     out = []
-    for f in sorted(glob.glob(os.path.join(outdir, "fields", "[0-9]*.h5"))):
-        with h5py.File(f, "r") as h:
-            t = float(h.attrs["time"])
-            if not t0 - 1e-9 <= t <= t1 + 1e-9:
-                continue
-            fl = h["kind"][:] == 0
-            x, s = h["position"][:][fl][:, :2], h["size"][:][fl]
-        out.append((t, front(x, bulk(x, s))))
+    for f in fields.frames_between(outdir, t0, t1):
+        d = fields.read_frame(f.path, ("position", "kind", "size"))
+        fl = d["kind"] == fields.FLUID
+        x, s = d["position"][fl][:, :2], d["size"][fl]
+        out.append((f.time, front(x, bulk(x, s))))
     return np.array(out).reshape(-1, 2)
 
 
-def cpu_seconds(runs, case):
-    log = os.path.join(runs, case + ".log")
-    text = open(log).read() if os.path.exists(log) else ""
-    w = re.search(r"^steps (\d+), simulated ([\d.]+) s, wall ([\d.]+) s", text, re.M)
-    n = re.search(r"2D, (\d+) particles on (\d+) rank", text)
-    if not (w and n):
+def cpu_seconds(runs, name):
+    """Steps, wall and CPU time, ranks and particles of run RUNS/NAME (None without a summary)."""
+    try:
+        r = summary.run_summary(os.path.join(runs, name), os.path.join(runs, name + ".log"))
+    except (OSError, ValueError):
         return None
-    ranks = int(n.group(2))
     # CPU time of the processes (user + system): on a shared machine less distorted by other
-    # jobs than wall x ranks; wall x ranks when an older log lacks the line.
-    c = re.search(r"^CPU time: ([\d.e+]+) core-seconds", text, re.M)
-    cpu = float(c.group(1)) if c else float(w.group(3)) * ranks
-    return {"steps": int(w.group(1)), "wall": float(w.group(3)), "ranks": ranks,
-            "cpu": cpu, "particles": int(n.group(1)), "t": float(w.group(2))}
+    # jobs than wall x ranks; wall x ranks when an older log lacks it.
+    cpu = r["cpu_core_seconds"]
+    if cpu is None:
+        cpu = r["wall_seconds"] * r["ranks"]
+    return {"steps": r["steps"], "wall": r["wall_seconds"], "ranks": r["ranks"], "cpu": cpu,
+            "particles": r["particles"]["total"], "t": r["simulated_time"]}
 
 
-def draw(ax, fr, title, vmax):
+def draw(ax, fr, title, vmax, lims):
     """Particles as squares of their own size, coloured by pressure (solids grey)."""
-    pc = draw_particles(ax, fr["position"], fr["kind"], fr["size"], fr["pressure"], clim=(0, vmax),
-                        cmap="jet", limits=False)
-    ax.set_xlim(*XLIM)
-    ax.set_ylim(*YLIM)
+    pc = plotting.draw_frame(ax, fr, clim=(0, vmax), cmap="jet", limits=False)
+    ax.set_xlim(*lims[0])
+    ax.set_ylim(*lims[1])
     ax.set_title(f"{title}, t = {fr['time']:.2f} s", fontsize=9)
     ax.tick_params(labelsize=7)
     return pc
@@ -146,31 +132,35 @@ def main():
     ap.add_argument("runs")
     ap.add_argument("--docs", default=os.path.join(os.path.dirname(__file__), "..", "docs"))
     a = ap.parse_args()
-    present = [(c, lab) for c, lab in CASES if glob.glob(os.path.join(a.runs, c, "fields", "*.h5"))]
+    present = [(c, lab) for c, lab in CASES if fields.field_files(os.path.join(a.runs, c))]
     if not present:
         raise SystemExit(f"no runs in {a.runs}")
+    geo = case.read_case(os.path.join(a.runs, present[0][0]))
+    lims = view(geo)
+    plt = plotting.pyplot()
 
     # Snapshots at 0.2 s and 0.3 s.
     fig, axes = plt.subplots(2, len(present), figsize=(4.2 * len(present), 5.2), squeeze=False)
     sc = None
     for col, (c, lab) in enumerate(present):
         for row, t in enumerate((0.2, 0.3)):
-            sc = draw(axes[row][col], frame_at(os.path.join(a.runs, c), t), lab, 3000)
+            sc = draw(axes[row][col], frame_at(os.path.join(a.runs, c), t), lab, 3000, lims)
     fig.colorbar(sc, ax=axes, shrink=0.8, label="pressure (Pa)")
     snap = os.path.join(a.docs, "dambreak_obstacle_2d_snapshots.png")
     fig.savefig(snap, dpi=130)
     plt.close(fig)
 
     if any(c == "multi" for c, _ in present):
+        from matplotlib.collections import PolyCollection
         fr = frame_at(os.path.join(a.runs, "multi"), 0.0)
         fig, ax = plt.subplots(figsize=(7, 4))
-        ax.set_xlim(*XLIM)
-        ax.set_ylim(*YLIM)
+        ax.set_xlim(*lims[0])
+        ax.set_ylim(*lims[1])
         ax.set_aspect("equal")
         x, s = fr["position"], fr["size"]
         for L, col in ((0.002, "tab:red"), (0.004, "tab:green"), (0.008, "tab:blue")):
             sel = np.isclose(s, L)
-            ax.add_collection(PolyCollection(squares(x[sel, 0], x[sel, 1], s[sel]), facecolors=col,
+            ax.add_collection(PolyCollection(plotting.squares(x[sel, 0], x[sel, 1], s[sel]), facecolors=col,
                                              edgecolors="none", label=f"L = {L} m ({sel.sum()} particles)"))
         ax.legend(fontsize=8, loc="upper right")
         ax.set_title("Multi: initial particle sizes (fluid, walls, obstacle)", fontsize=9)
@@ -216,7 +206,7 @@ def main():
             ad.plot(t, rel, "o-", ms=3, label=lab)
             notes.append(f"{lab}: front against Uni-Fine at {len(t)} outputs, {t[0]:.2f}-{t[-1]:.2f} s: "
                          f"RMS {np.sqrt(np.mean(rel ** 2)):.1f}%, largest {np.abs(rel).max():.1f}%")
-        ax.axhline(OBSTACLE[0], color="grey", lw=0.8, ls=":")
+        ax.axhline(geo.obstacles[0].min[0], color="grey", lw=0.8, ls=":")
         ax.set_ylabel("front x (m)")
         ax.legend(fontsize=8)
         ax.set_title("Surge front (largest x of the connected fluid); dotted: obstacle face", fontsize=9)

@@ -13,22 +13,21 @@ Used in docs/validation.md ("Session 13: P2 and the zones") to find which part o
 column runs up to P2.
 """
 import argparse
-import os
 import sys
 
-import h5py
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from plot_fields import field_files, read_fields  # noqa: E402
-from validation_series import probe_position  # noqa: E402
+from mrmps_post import fields, series
 
-FLUID = 0  # docs/output.md: kind 0 fluid
+NAMES = ("position", "kind", "size", "id")
 
 
-def output_time(path):
-    with h5py.File(path, "r") as h:
-        return float(h.attrs["time"])
+def probe_position(outdir, name):
+    """Position (3,) of probe `name` in OUTDIR/series.h5; exits naming the probes it has."""
+    try:
+        return series.read_series(outdir).probe(name).point()
+    except (FileNotFoundError, KeyError) as e:
+        raise SystemExit(e.args[0])
 
 
 def main():
@@ -39,21 +38,21 @@ def main():
     ap.add_argument("--t1", type=float, default=np.inf)
     ap.add_argument("--half", type=float, nargs=3, default=[0.08, 0.08, 0.06], metavar=("DX", "DY", "DZ"))
     a = ap.parse_args()
-    files = field_files(a.outdir)
-    if not files:
+    frames = fields.frames(a.outdir)
+    if not frames:
         sys.exit(f"probe_sources.py: no field outputs in {a.outdir}/fields")
-    centre, half = probe_position(os.path.join(a.outdir, "series.h5"), a.probe), np.asarray(a.half)
-    start = read_fields(files[0], ("position", "kind", "size", "id"))
+    centre, half = probe_position(a.outdir, a.probe), np.asarray(a.half)
+    start = fields.read_frame(frames[0].path, NAMES)
     row_of = {i: k for k, i in enumerate(start["id"])}
     dim = 3 if np.any(start["position"][:, 2] != 0.0) else 2
     if dim == 2:
         half[2] = np.inf  # z = 0 in 2D: the box is DX x DY
     print(f"{a.outdir}: fluid within +-{half[0]:g} / {half[1]:g} / {half[2]:g} m of {a.probe} at {centre.tolist()}")
-    for path in files:
-        if not a.t0 <= output_time(path) <= a.t1:  # only the outputs in the window are read
+    for frame in frames:
+        if not a.t0 <= frame.time <= a.t1:  # only the outputs in the window are read
             continue
-        f = read_fields(path, ("position", "kind", "size", "id"))
-        inside = (f["kind"] == FLUID) & np.all(np.abs(f["position"] - centre) < half, axis=1)
+        f = fields.read_frame(frame.path, NAMES)
+        inside = (f["kind"] == fields.FLUID) & np.all(np.abs(f["position"] - centre) < half, axis=1)
         rows = np.array([row_of[i] for i in f["id"][inside]], dtype=int)
         if rows.size == 0:
             print(f"  t {f['time']:.3f} s: none")

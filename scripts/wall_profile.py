@@ -12,31 +12,26 @@ ppe.clamp_negative, negative pressures (docs/validation.md, "The first impact at
       [--band 0.06] [--dz 0.04] [--zmax 0.4] [--centre-y Y --half-width W] [--plot FILE]
 """
 import argparse
-import glob
 import sys
 
-import h5py
 import numpy as np
+
+from mrmps_post import fields, plotting
 
 
 def field_at(outdir, t):
-    files = sorted(glob.glob(outdir + "/fields/[0-9]*.h5"))
-    if not files:
+    try:
+        f = fields.read_nearest(outdir, t, ("position", "velocity", "pressure", "kind"))
+    except FileNotFoundError:
         sys.exit(f"wall_profile: no field output in {outdir}/fields")
-    times = []
-    for f in files:
-        with h5py.File(f, "r") as h:
-            times.append(float(h.attrs["time"]))
-    k = int(np.argmin(np.abs(np.array(times) - t)))
-    with h5py.File(files[k], "r") as h:
-        return times[k], h["position"][:], h["velocity"][:], h["pressure"][:], h["kind"][:]
+    return f["time"], f["position"], f["velocity"], f["pressure"], f["kind"]
 
 
 def profile(x, v, p, kind, a):
     """Rows (z0, z1, count, mean p, min p, mean speed away from the wall, mean vertical speed)."""
     vert = 2 if np.ptp(x[:, 2]) > 0 else 1
     side = -1.0 if a.wall_x >= np.median(x[:, 0]) else 1.0  # "away" points into the fluid
-    sel = (kind == 0) & (np.abs(x[:, 0] - a.wall_x) < a.band)
+    sel = (kind == fields.FLUID) & (np.abs(x[:, 0] - a.wall_x) < a.band)
     if vert == 2 and a.half_width is not None:
         sel &= np.abs(x[:, 1] - a.centre_y) < a.half_width
     rows = []
@@ -75,9 +70,7 @@ def main():
         for z0, z1, n, pm, pmin, vaway, vup in rows:
             print(f"| {z0:.2f}–{z1:.2f} | {n} | {pm:.0f} | {pmin:.0f} | {vaway:+.2f} | {vup:+.2f} |")
     if a.plot:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
+        plt = plotting.pyplot()
         fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(9, 4.5), sharey=True)
         for tf, rows in curves:
             z = [0.5 * (r[0] + r[1]) for r in rows]

@@ -2,8 +2,8 @@
 """3D water entry of a cylinder (cases/water_entry_3d): penetration depth against Greenhow &
 Lin (1983).
 
-usage: water_entry.py OUTDIR [--validation DIR] [--body cylinder] [--diameter 0.11]
-                      [--water-level 0.3] [--out-prefix PATH]
+usage: water_entry.py OUTDIR [--validation DIR] [--body cylinder] [--diameter D]
+                      [--water-level Z] [--out-prefix PATH]
 
 Reads /bodies/<body> of OUTDIR/series.h5. Impact: the first time the lowest point of the
 cylinder (centre - D/2) reaches the still-water level; the impact speed is -v_z there
@@ -11,25 +11,23 @@ cylinder (centre - D/2) reaches the still-water level; the impact speed is -v_z 
 tau = (t - t0) sqrt(g / D), compared with the experiment (cylinder_entry_rho1000_exp_sun2018fig.csv)
 and shown with the SPH and BEM curves of the same figure. The depth error is evaluated at
 the experimental points up to one diameter of penetration. Writes <prefix>.png and <prefix>.md
-(default prefix OUTDIR/water_entry).
+(default prefix OUTDIR/water_entry). D (twice the body's radius), the still-water level (the
+top of the initial water) and g are the run's (OUTDIR/resolved.yaml) unless --diameter and
+--water-level are given; the free fall reported is from the body's first row in series.h5.
 """
 import argparse
 import os
 import sys
 
-import h5py
-import matplotlib
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+import numpy as np
 
-G = 9.81
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+from mrmps_post import case, plotting, series, validation
+
 PAPER_T0, PAPER_V0 = 0.301, 2.955
 
 
 def curve(vdir, which):
-    d = np.loadtxt(os.path.join(vdir, f"cylinder_entry_rho1000_{which}_sun2018fig.csv"), delimiter=",", skiprows=1)
+    d = validation.read_table(vdir, f"cylinder_entry_rho1000_{which}_sun2018fig.csv").rows
     if which == "SPH":
         d = d[1:]  # the first row is a stray BEM point (SOURCES.md)
     return d[np.argsort(d[:, 0])]
@@ -38,18 +36,24 @@ def curve(vdir, which):
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("outdir")
-    ap.add_argument("--validation", default=os.path.join(ROOT, "..", "shared", "validation"))
+    validation.add_option(ap)
     ap.add_argument("--body", default="cylinder")
-    ap.add_argument("--diameter", type=float, default=0.11)
-    ap.add_argument("--water-level", type=float, default=0.3)
+    ap.add_argument("--diameter", type=float, help="D [m] (default: twice the body's radius)")
+    ap.add_argument("--water-level", type=float, help="still-water level [m] (default: top of the initial water)")
     ap.add_argument("--out-prefix")
     a = ap.parse_args()
     prefix = a.out_prefix or os.path.join(a.outdir, "water_entry")
-    with h5py.File(os.path.join(a.outdir, "series.h5"), "r") as h:
-        g = h["bodies"][a.body]
-        t, z, w = g["time"][:], g["position"][:, -1], g["velocity"][:, -1]
-    D = a.diameter
-    bottom = z - D / 2 - a.water_level
+    run = case.read_case(a.outdir)
+    try:
+        g = series.read_series(a.outdir).body(a.body)
+    except (FileNotFoundError, KeyError) as e:
+        sys.exit(f"water_entry: {e.args[0]}")
+    t, z, w = g["time"], g["position"][:, -1], g["velocity"][:, -1]
+    D = a.diameter if a.diameter is not None else 2 * float(run.body(a.body)["radius"])
+    level = a.water_level if a.water_level is not None else run.fluid_top()
+    G = run.g
+    drop = z[0] - D / 2 - level  # free fall of the lowest point to the water
+    bottom = z - D / 2 - level
     hit = np.nonzero(bottom <= 0)[0]
     if len(hit) == 0 or hit[0] == 0:
         sys.exit(f"water_entry: the cylinder did not reach the water (lowest point {bottom.min():+.4f} m "
@@ -67,6 +71,7 @@ def main():
     use = exp[:, 1] <= 1.0 + 1e-9
     errs = (sim_at[use] - exp[use, 1]) / exp[use, 1]
 
+    plt = plotting.pyplot()
     fig, ax = plt.subplots(figsize=(7, 4.5))
     ax.plot(tau[after], depth[after], "r-", label="mrmps")
     ax.plot(exp[:, 0], exp[:, 1], "ko", label="Greenhow & Lin (1983), exp.")
@@ -85,7 +90,7 @@ def main():
     plt.close(fig)
 
     lines = [f"impact: t0 = {t0:.4f} s (paper {PAPER_T0} s), speed {v0:.3f} m/s (paper {PAPER_V0} m/s; "
-             f"free fall of {0.5 - D / 2:.3f} m: {np.sqrt(2 * G * (0.5 - D / 2)):.3f} m/s)",
+             f"free fall of {drop:.3f} m: {np.sqrt(2 * G * max(drop, 0.0)):.3f} m/s)",
              "", "| tau | exp. depth / D | mrmps | error |", "|---|---|---|---|"]
     for (te, de), s in zip(exp, sim_at):
         lines.append(f"| {te:.3f} | {de:.3f} | {s:.3f} | {100 * (s / de - 1):+.1f}% |" if np.isfinite(s)
