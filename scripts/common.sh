@@ -77,8 +77,10 @@ mrmps_load() { cut -d' ' -f1-3 /proc/loadavg; }
 
 # mrmps_bench_run NP STEPS OUTDIR LOG CASE [key=value ...] [-petsc_option value ...]
 # One timing run: STEPS steps (time.max_steps), no field output between the first and the last
-# state, solver output in LOG with '# command:' and '# load:' lines first (scripts/mrmps_log.py
-# reads them). Returns the solver's exit code. Used by scripts/bench, scripts/scaling, slurm/.
+# state, solver output in LOG with '# command:' and '# load:' lines first (mrmps_post.solver_log
+# reads them; the numbers come from OUTDIR/summary.json, or from LOG for a solver that writes
+# none: the readers find OUTDIR as LOG without '.log', so callers name them so). Returns the
+# solver's exit code. Used by scripts/bench, scripts/scaling, slurm/.
 mrmps_bench_run() {
   local np="$1" steps="$2" outdir log case_file
   outdir="$(realpath -m "$3")"; log="$(realpath -m "$4")"; case_file="$(realpath -m "$5")"; shift 5
@@ -99,8 +101,8 @@ mrmps_bench_run() {
 }
 
 # mrmps_validation_run NP CASE OUTDIR [key=value ...]: one validation run of CASE into OUTDIR,
-# solver log in OUTDIR.log (the summary there gives steps, wall and CPU time), rank count in
-# OUTDIR/ranks. Exits with the solver's code when it fails.
+# solver log in OUTDIR.log (steps, wall and CPU time are in OUTDIR/summary.json, or at the end
+# of the log), rank count in OUTDIR/ranks. Exits with the solver's code when it fails.
 mrmps_validation_run() {
   local np="$1" case_file="$2" outdir="$3"; shift 3
   mkdir -p "$(dirname "$outdir")"

@@ -37,6 +37,8 @@ import math
 import os
 import sys
 
+from mrmps_post import plotting
+
 PHASES = ["neigh", "halo", "assembly", "other"]  # local work; the solve is modelled per iteration
 EXCHANGES, GHOST_BYTES, SETUP_MESSAGES = 6, 200.0, 10
 
@@ -110,9 +112,7 @@ def project(f, itfit, net, N_strong, n_weak, ranks):
 
 
 def plot_iterations(paths, dims, png):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = plotting.pyplot()
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
     for k, (path, dim) in enumerate(zip(paths, dims)):
         for j, (pc, label) in enumerate((("hypre", "BoomerAMG"), ("gamg", "GAMG"))):
@@ -183,9 +183,7 @@ def main():
     if a.ppe_png:
         plot_iterations(a.ppe, [f["dim"] for f, _, _ in fits], a.ppe_png)
     if a.png:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
+        plt = plotting.pyplot()
         import matplotlib.ticker
         fig, ax = plt.subplots(1, 2, figsize=(11, 4.2))
         R = [1, 2, 4, 8, 16, 32, 64, 128, 256, 512, 1024]

@@ -1,13 +1,15 @@
 #!/usr/bin/python3
-"""CSV and plot of a scaling series (called by scripts/scaling; reads its logs).
+"""CSV and plot of a scaling series (called by scripts/scaling; reads its runs' summaries).
 
   scaling_report.py --mode strong|weak --cores C --base PATH/NAME LOG...
-Each LOG is named ..._np<R>_rep<K>.log (R ranks, repeat K). Writes NAME.csv (one row per run)
+Each LOG is named ..._np<R>_rep<K>.log (R ranks, repeat K), the solver log of the run directory
+of the same path without '.log', whose summary.json is read (the log itself for a run
+without one; mrmps_post.records). Writes NAME.csv (one row per run)
 and NAME.png; prints a table. Speed-up and efficiency are ratios to the lowest rank count of
 the same repeat, i.e. measured minutes apart in one invocation (the machine may be shared):
   strong: speed-up S = R0 t(R0) / t(R), efficiency E = S / R
   weak:   E = rate(R) / rate(R0) with rate = particles / (t x R) (particle-steps/s/core), S = E R (scaled)
-where t is the wall time per step (mrmps_log.parse_log: s_per_step).
+where t is the wall time per step of the time loop (the summary's seconds_per_step).
 """
 import argparse
 import csv
@@ -16,12 +18,11 @@ import re
 import statistics
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import mrmps_log  # noqa: E402
+from mrmps_post import plotting, records
 
-STEP_PHASES = [p for p in mrmps_log.PHASES if p != "Output"]  # output is off during the steps
+STEP_PHASES = [k for k in records.STEM_NAMES if k != "output"]  # output is off during the steps
 COLUMNS = ["ranks", "repeat", "particles", "dim", "l0", "steps", "s_per_step"] + \
-    [f"{mrmps_log.PHASE_KEYS[p]}_{s}_s_per_step" for p in STEP_PHASES for s in ("avg", "max")] + \
+    [f"{k}_{s}_s_per_step" for k in STEP_PHASES for s in ("avg", "max")] + \
     ["ppe_it", "speedup", "efficiency", "rate", "b_per_particle", "b_per_particle_above", "halo_sent",
      "halo_sent_max", "oversubscribed", "load", "command"]
 
@@ -33,8 +34,8 @@ def read_runs(logs):
         if not m:
             sys.exit(f"scaling_report: log name must end in _np<R>_rep<K>.log: {log}")
         try:
-            r = mrmps_log.parse_log(log)
-        except ValueError as e:  # still running (another job of a --collect series) or failed
+            r = records.for_log(log)
+        except (ValueError, OSError) as e:  # still running (another job of a --collect series) or failed
             print(f"scaling_report: skipped: {e}", file=sys.stderr)
             continue
         r["repeat"] = int(m.group(2))
@@ -62,8 +63,7 @@ def write_csv(runs, path, cores):
         w.writeheader()
         for r in sorted(runs, key=lambda r: (r["repeat"], r["ranks"])):
             row = {k: r.get(k, "") for k in COLUMNS}
-            for p in STEP_PHASES:
-                k = mrmps_log.PHASE_KEYS[p]
+            for k in STEP_PHASES:
                 for s in ("avg", "max"):
                     row[f"{k}_{s}_s_per_step"] = f"{r[f'{k}_{s}_s'] / r['steps']:.6g}"
             for k in ("s_per_step", "speedup", "efficiency", "rate"):
@@ -93,8 +93,7 @@ def print_table(runs, mode, cores):
           "ms/step neigh / halo / assembly / solve / other | B/particle | ghosts sent | load (1 min) |")
     print("|---|---|---|---|---|---|---|---|---|---|")
     for ranks, rs in by_ranks(runs).items():
-        ph = " / ".join(f"{statistics.median(mrmps_log.ms_per_step(r, mrmps_log.PHASE_KEYS[p]) for r in rs):.1f}"
-                        for p in STEP_PHASES)
+        ph = " / ".join(f"{statistics.median(records.ms_per_step(r, k) for r in rs):.1f}" for k in STEP_PHASES)
         note = " (oversubscribed)" if ranks > cores else ""
         print(f"| {ranks}{note} | {rs[0]['particles']} | {spread([1e3 * r['s_per_step'] for r in rs], '{:.1f}')} | "
               f"{spread([r['ppe_it'] for r in rs], '{:.2f}')} | {spread([r['speedup'] for r in rs], '{:.2f}')} | "
@@ -107,9 +106,7 @@ def print_table(runs, mode, cores):
 
 
 def plot(runs, mode, cores, path, title):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = plotting.pyplot()
     import matplotlib.ticker
     groups = by_ranks(runs)
     ranks = list(groups)
@@ -145,10 +142,9 @@ def plot(runs, mode, cores, path, title):
         a.grid(alpha=0.3)
     bottom = [0.0] * len(ranks)
     labels = [f"{k}*" if k > cores else str(k) for k in ranks]
-    for i, p in enumerate(STEP_PHASES):
-        key = mrmps_log.PHASE_KEYS[p]
-        h = [statistics.median(mrmps_log.ms_per_step(r, key) for r in groups[k]) for k in ranks]
-        ax[2].bar(labels, h, bottom=bottom, label=p, color=f"C{i}")
+    for i, key in enumerate(STEP_PHASES):
+        h = [statistics.median(records.ms_per_step(r, key) for r in groups[k]) for k in ranks]
+        ax[2].bar(labels, h, bottom=bottom, label=records.STEM_NAMES[key], color=f"C{i}")
         bottom = [b + x for b, x in zip(bottom, h)]
     ax[2].set_xlabel("MPI ranks" + (" (* oversubscribed)" if ranks[-1] > cores else ""))
     ax[2].set_ylabel("ms per step (average over ranks, median of repeats)")

@@ -9,9 +9,9 @@
   check_slurm_runs.py sweep OUT --combos "key=a,b key2=c" --case CASE --ranks R --steps S
       one OUT/task_NNN per combination, in the order of scripts/sweep.py; each holds its
       inputs (case.yaml identical to CASE, sweep.txt, overrides.txt, command.txt) and outputs
-      (rc = 0, run.log with a summary at R ranks and S steps, out/resolved.yaml carrying every
-      swept value, out/fields with the initial and the final state); OUT/sweep.csv has a row
-      per task with the swept values.
+      (rc = 0, a run summary at R ranks and S steps: out/summary.json, or run.log for a solver
+      that writes none; out/resolved.yaml carrying every swept value, out/fields with the
+      initial and the final state); OUT/sweep.csv has a row per task with the swept values.
   check_slurm_runs.py chain OUT LOG --end T
       the chain log shows at least 2 links, the second restarted from the checkpoint named in
       OUT/checkpoints/latest at that time; OUT/status is 'finished'; field times increase, the last within one step after T.
@@ -23,12 +23,7 @@ import os
 import re
 import sys
 
-import h5py
-import yaml
-
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "scripts"))
-import sweep  # noqa: E402
+from mrmps_post import case, fields, nested, rundir, summary, sweeps
 
 failures = []
 
@@ -71,8 +66,8 @@ def check_scaling(a):
 
 
 def check_sweep(a):
-    combos = sweep.combos(a.combos)
-    tasks = sorted(glob.glob(os.path.join(a.out, "task_*")))
+    combos = sweeps.combos(a.combos)
+    tasks = sweeps.tasks(a.out)
     expect(len(tasks) == len(combos), f"{len(combos)} task directories: {len(tasks)}")
     case_text = open(a.case).read()
     for i, (task, combo) in enumerate(zip(tasks, combos)):
@@ -83,19 +78,20 @@ def check_sweep(a):
         ov = open(os.path.join(task, "overrides.txt")).read().split()
         expect(ov[:len(combo.split())] == combo.split(), f"{t}: overrides.txt starts with the combination")
         expect(os.path.exists(os.path.join(task, "command.txt")), f"{t}: command.txt")
-        expect(open(os.path.join(task, "rc")).read().strip() == "0", f"{t}: exit code 0")
-        log = open(os.path.join(task, "run.log")).read()
-        expect(f"particles on {a.ranks} rank(s)" in log and f"steps {a.steps}," in log,
-               f"{t}: run.log has the summary of {a.steps} steps at {a.ranks} rank(s)")
-        resolved = yaml.safe_load(open(os.path.join(task, "out", "resolved.yaml")))
+        expect(sweeps.exit_code(task) == "0", f"{t}: exit code 0")
+        try:
+            s = summary.run_summary(sweeps.run_dir(task), sweeps.log(task))
+            ranks, steps = s["ranks"], s["steps"]
+        except (OSError, ValueError):
+            ranks = steps = None
+        expect(ranks == a.ranks and steps == a.steps,
+               f"{t}: the run summary has {a.steps} steps at {a.ranks} rank(s): {steps} at {ranks}")
+        resolved = case.read_resolved(sweeps.run_dir(task))
         for kv in combo.split():
             key, value = kv.split("=", 1)
-            node = resolved
-            for part in key.split("."):
-                node = node[part]
+            node = nested.lookup(resolved, key)
             expect(float(node) == float(value), f"{t}: the solver ran with {key} = {node} (swept {value})")
-        fields = sorted(glob.glob(os.path.join(task, "out", "fields", "*.h5")))
-        steps = [int(h5py.File(f, "r").attrs["step"]) for f in fields]
+        steps = [f.step for f in fields.frames(sweeps.run_dir(task))]
         expect(steps[:1] == [0] and steps[-1:] == [a.steps], f"{t}: fields at steps 0 .. {a.steps}: {steps}")
     rows = list(csv.DictReader(open(os.path.join(a.out, "sweep.csv"))))
     expect(len(rows) == len(combos), f"sweep.csv: {len(rows)} rows")
@@ -112,9 +108,8 @@ def check_chain(a):
     expect(ended[:1] == [("0", "interrupted")], "the first link was interrupted by SIGTERM")
     restarts = re.findall(r"restart=(\S+)", log)
     expect(bool(restarts) and os.path.exists(restarts[0]), f"link 1 restarted from an existing checkpoint: {restarts[:1]}")
-    expect(open(os.path.join(a.out, "status")).read().strip() == "finished", "status: finished")
-    fields = sorted(glob.glob(os.path.join(a.out, "fields", "*.h5")))
-    t = [float(h5py.File(f, "r").attrs["time"]) for f in fields]
+    expect(rundir.status(a.out) == "finished", "status: finished")
+    t = [f.time for f in fields.frames(a.out)]
     # The run stops at the first step at or past time.end; one step is < 5% of time.end here.
     expect(bool(t) and a.end - 1e-9 <= t[-1] < 1.05 * a.end and t == sorted(set(t)),
            f"field times increasing, the last at time.end = {a.end} (within one step): {t[-3:]}")
