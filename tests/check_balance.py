@@ -5,8 +5,9 @@ The first check (at step --first-check) must find the imbalance above --threshol
 and leave it below the threshold; every later check must end below the threshold too.
 """
 import argparse
-import csv
 import sys
+
+from mrmps_post.balance import balance_path, read_balance
 
 ap = argparse.ArgumentParser()
 ap.add_argument("outdir")
@@ -14,10 +15,9 @@ ap.add_argument("--threshold", type=float, default=1.10)
 ap.add_argument("--first-check", type=int, default=20)
 args = ap.parse_args()
 
-with open(args.outdir + "/balance.csv") as f:
-    rows = list(csv.DictReader(f))
+rows = read_balance(args.outdir)
 if not rows:
-    sys.exit("FAIL: no balance check in " + args.outdir + "/balance.csv")
+    sys.exit("FAIL: no balance check in " + balance_path(args.outdir))
 ok = True
 first = rows[0]
 print(f"first check at step {first['step']}: imbalance {float(first['imbalance']):.3f} -> "

@@ -7,11 +7,11 @@ With --interface Y (multi-resolution tanks): no fluid particle ends more than on
 spacing on the other side of the height Y that separated the sizes at t = 0.
 """
 import argparse
-import glob
 import sys
 
-import h5py
 import numpy as np
+
+from mrmps_post import fields
 
 ap = argparse.ArgumentParser()
 ap.add_argument("outdir")
@@ -24,18 +24,11 @@ ap.add_argument("--speed-tol", type=float, default=0.01)
 ap.add_argument("--interface", type=float, help="height of the resolution interface at t = 0")
 a = ap.parse_args()
 
-files = sorted(f for f in glob.glob(a.outdir + "/fields/[0-9]*.h5"))
-if not files:
+if not fields.field_files(a.outdir):
     sys.exit("FAIL: no output in " + a.outdir)
-with h5py.File(files[-1], "r") as f:
-    t = float(f.attrs["time"])
-    x = f["position"][:]
-    v = f["velocity"][:]
-    p = f["pressure"][:]
-    kind = f["kind"][:]
-    size = f["size"][:]
-    ids = f["id"][:]
-fluid = kind == 0
+last = fields.read_last(a.outdir, ("position", "velocity", "pressure", "kind", "size", "id"))
+t, x, v, p, kind, size, ids = (last[k] for k in ("time", "position", "velocity", "pressure", "kind", "size", "id"))
+fluid = kind == fields.FLUID
 vert = 2 if np.ptp(x[:, 2]) > 0 else 1
 y = x[fluid, vert]
 pf = p[fluid]
@@ -55,9 +48,8 @@ print(f"pressure slope {-slope:.1f} Pa/m = {-slope / (rho * g):.4f} rho g")
 print(f"largest speed {speed:.4g} m/s, limit {limit:.4g} m/s ({100 * a.speed_tol:.0f}% of sqrt(gH))")
 ok = True
 if a.interface is not None:
-    with h5py.File(files[0], "r") as f0:
-        o0 = np.argsort(f0["id"][:])
-        below0 = (f0["position"][:][o0, vert] < a.interface)[f0["kind"][:][o0] == 0]
+    f0 = fields.by_id(fields.read_first(a.outdir, ("id", "position", "kind")), ("position", "kind"))
+    below0 = (f0["position"][:, vert] < a.interface)[f0["kind"] == fields.FLUID]
     o = np.argsort(ids[fluid])
     yf, sf = y[o], size[fluid][o]
     coarse = size[fluid].max()

@@ -15,11 +15,11 @@ is held by its guide. Fails when the largest |residual| exceeds T times M |g| (t
 not touch the tank walls, whose reaction is not reported; the particle count must not change).
 """
 import argparse
-import glob
 import sys
 
-import h5py
 import numpy as np
+
+from mrmps_post import fields, series
 
 
 def fail(msg):
@@ -37,25 +37,25 @@ def main():
     ap.add_argument("--tol", type=float, default=1e-12)
     a = ap.parse_args()
     v = a.dim - 1
-    files = sorted(glob.glob(a.outdir + "/fields/[0-9]*.h5"))
+    files = fields.field_files(a.outdir)
     if len(files) < 3:
         fail("need fields at every step, found %d files" % len(files))
     t, mom, mass, count = [], [], [], []
     for path in files:
-        with h5py.File(path, "r") as f:
-            fluid = f["kind"][:] == 0
-            m = a.rho * f["size"][:][fluid] ** a.dim
-            t.append(float(f.attrs["time"]))
-            mom.append((m[:, None] * f["velocity"][:][fluid]).sum(axis=0))
-            mass.append(m.sum())
-            count.append(int(fluid.sum()))
+        f = fields.read_frame(path, ("kind", "size", "velocity"))
+        fluid = f["kind"] == fields.FLUID
+        m = a.rho * f["size"][fluid] ** a.dim
+        t.append(f["time"])
+        mom.append((m[:, None] * f["velocity"][fluid]).sum(axis=0))
+        mass.append(m.sum())
+        count.append(int(fluid.sum()))
     if len(set(count)) != 1:
         fail("fluid particle count changed: %s" % sorted(set(count)))
     t, mom = np.array(t), np.array(mom)
-    with h5py.File(a.outdir + "/series.h5", "r") as f:
-        g = f["bodies/" + a.free]
-        tb, vb, fb, mb = g["time"][:], g["velocity"][:], g["force"][:], float(g.attrs["mass"][0])
-        fixed = sum(f["bodies/" + n]["force"][:] for n in a.fixed)
+    s = series.read_series(a.outdir)
+    g = s.body(a.free)
+    tb, vb, fb, mb = g["time"], g["velocity"], g["force"], g.scalar("mass")
+    fixed = sum(s.body(n)["force"] for n in a.fixed)
     if len(tb) != len(t) or np.max(np.abs(tb - t)) > 1e-12:
         fail("series rows and field outputs differ in time (series.interval must be 0)")
     total = mom + mb * vb

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """A flow that starts uniform along a periodic axis stays uniform along it (geometry.periodic):
 particles that started on one line along the axis keep the same other coordinates and no
 velocity along it, to a tolerance far below the particle spacing.
@@ -11,22 +11,23 @@ depend on the period, which checks the images where a pair meets both directly a
 an image (a period under twice the pair radius).
 Reads the first and last field files of OUTDIR; exits non-zero on failure."""
 import argparse
-import glob
 import sys
 
-import h5py
 import numpy as np
+
+from mrmps_post import fields
+
+NAMES = ("id", "position", "velocity", "kind", "size")
 
 
 def load(path):
-    with h5py.File(path, "r") as f:
-        order = np.argsort(f["id"][:])
-        return {k: f[k][:][order] for k in ("id", "position", "velocity", "kind", "size")}, f.attrs["time"]
+    f = fields.read_frame(path, NAMES)
+    return fields.by_id(f, NAMES), f["time"]
 
 
 def first_layer(outdir, axis):
     """Final position of the fluid that started in the first layer along `axis`, sorted by start."""
-    files = sorted(glob.glob(outdir + "/fields/*.h5"))
+    files = fields.field_files(outdir)
     first, _ = load(files[0])
     last, _ = load(files[-1])
     x0 = first["position"]
@@ -44,7 +45,7 @@ def main(argv):
     ap.add_argument("--tol", type=float, default=1e-6, help="tolerance, in particle spacings")
     ap.add_argument("--compare", help="the same flow with another period")
     a = ap.parse_args(argv)
-    files = sorted(glob.glob(a.outdir + "/fields/*.h5"))
+    files = fields.field_files(a.outdir)
     if len(files) < 2:
         print(f"FAIL: need two field files in {a.outdir}/fields")
         return 1

@@ -15,7 +15,7 @@ import os
 import sys
 import xml.etree.ElementTree as ET
 
-import h5py
+from mrmps_post import fields, rundir
 
 ap = argparse.ArgumentParser()
 ap.add_argument("dir")
@@ -30,24 +30,22 @@ errors = []
 def read_all(path):
     """Open an HDF5 file and read every dataset; returns {name: rows} or None (error recorded)."""
     try:
-        with h5py.File(path, "r") as f:
-            rows = {k: f[k][()].shape[0] if f[k].shape else 1 for k in f.keys()}
-            attrs = dict(f.attrs)
-        return rows, attrs
+        return fields.dataset_rows(path)
     except Exception as e:  # noqa: BLE001 - any failure to read is the finding
         errors.append(f"{path}: cannot be read: {e}")
         return None, None
 
 
-fields = sorted(glob.glob(os.path.join(args.dir, "fields", "*.h5")))
-tmps = glob.glob(os.path.join(args.dir, "fields", "*.tmp")) + glob.glob(os.path.join(args.dir, "checkpoints", "*.tmp"))
-names = [os.path.basename(f) for f in fields]
+# Every *.h5 in fields/, whatever its name: a misnamed file is a finding.
+outputs = sorted(glob.glob(os.path.join(args.dir, "fields", "*.h5")))
+tmps = rundir.unfinished(args.dir)
+names = [os.path.basename(f) for f in outputs]
 if names != [f"{k:06d}.h5" for k in range(len(names))]:
     errors.append(f"field files are not numbered 000000.. without gaps: {names}")
-if len(fields) < args.min_fields:
-    errors.append(f"{len(fields)} field files, expected at least {args.min_fields}")
+if len(outputs) < args.min_fields:
+    errors.append(f"{len(outputs)} field files, expected at least {args.min_fields}")
 last_time = -1.0
-for f in fields:
+for f in outputs:
     rows, attrs = read_all(f)
     if rows is None:
         continue
@@ -58,10 +56,10 @@ for f in fields:
     if t < last_time:
         errors.append(f"{f}: time {t} before the previous output's {last_time}")
     last_time = t
-print(f"{len(fields)} field files read completely; {len(tmps)} unfinished .tmp file(s) ignored")
+print(f"{len(outputs)} field files read completely; {len(tmps)} unfinished .tmp file(s) ignored")
 
 xmf = os.path.join(args.dir, "fields.xmf")
-if fields:
+if outputs:
     try:
         listed = [d.text.split(":")[0] for d in ET.parse(xmf).iter("DataItem") if d.text.endswith(":/position")]
         expected = [f"fields/{n}" for n in names]
@@ -72,14 +70,14 @@ if fields:
     except Exception as e:  # noqa: BLE001
         errors.append(f"{xmf}: cannot be parsed: {e}")
 
-for c in sorted(glob.glob(os.path.join(args.dir, "checkpoints", "*.h5"))):
+for c in rundir.checkpoints(args.dir):
     rows, attrs = read_all(c)
-    if rows is not None and attrs.get("format", b"") not in (b"mrmps checkpoint", "mrmps checkpoint"):
+    if rows is not None and not rundir.is_checkpoint(attrs):
         errors.append(f"{c}: no format attribute 'mrmps checkpoint'")
 if args.checkpoint:
     latest = os.path.join(args.dir, "checkpoints", "latest")
     try:
-        path = open(latest).read().strip()
+        path = rundir.latest_checkpoint(args.dir)
         rows, attrs = read_all(path)
         if rows is not None:
             print(f"latest checkpoint {path}: step {attrs['step']}, {rows['id']} particles")
@@ -87,7 +85,7 @@ if args.checkpoint:
         errors.append(f"{latest}: {e}")
 if args.status:
     try:
-        status = open(os.path.join(args.dir, "status")).read().strip()
+        status = rundir.status(args.dir)
     except OSError as e:
         status = f"unreadable ({e})"
     if status != args.status:

@@ -5,8 +5,9 @@ directory: the restart must keep the rows before the checkpoint and make its bal
 (METIS attempts included) at the same steps with the same outcome (docs/output.md).
 """
 import argparse
-import csv
 import sys
+
+from mrmps_post.balance import read_balance
 
 ap = argparse.ArgumentParser()
 ap.add_argument("a")
@@ -15,8 +16,7 @@ args = ap.parse_args()
 
 
 def rows(outdir):
-    with open(outdir + "/balance.csv") as f:
-        return [{k: v for k, v in r.items() if k != "ms"} for r in csv.DictReader(f)]
+    return [{k: v for k, v in r.items() if k != "ms"} for r in read_balance(outdir)]
 
 
 ra, rb = rows(args.a), rows(args.b)

@@ -8,11 +8,12 @@ force series: max |a - b| / max |a| below --rtol, with the same times.
 the time and step attributes, bitwise equal after ordering by id; the same number of outputs.
 """
 import argparse
-import glob
+import os
 import sys
 
-import h5py
 import numpy as np
+
+from mrmps_post import fields, series
 
 ap = argparse.ArgumentParser()
 ap.add_argument("a")
@@ -22,22 +23,31 @@ ap.add_argument("--exact", action="store_true", help="all outputs, all datasets,
 args = ap.parse_args()
 
 
+ATTRS = ("time", "step")
+
+
+def different(f, g):
+    """Datasets of two frames (every dataset, by id) that differ in presence, type or any bit."""
+    names = sorted((set(f) | set(g)) - set(ATTRS))
+    oa, ob = np.argsort(f["id"], kind="stable"), np.argsort(g["id"], kind="stable")
+    return [k for k in names if k not in f or k not in g or f[k].dtype != g[k].dtype
+            or not np.array_equal(f[k][oa], g[k][ob])]
+
+
 def exact(a, b):
-    fa, fb = (sorted(glob.glob(d + "/fields/[0-9]*.h5")) for d in (a, b))
+    fa, fb = fields.field_files(a), fields.field_files(b)
     if not fa or len(fa) != len(fb):
         print(f"FAIL: {len(fa)} outputs in {a}, {len(fb)} in {b}")
         return False
     ok = True
     for pa, pb in zip(fa, fb):
-        with h5py.File(pa, "r") as f, h5py.File(pb, "r") as g:
-            oa, ob = np.argsort(f["id"][:], kind="stable"), np.argsort(g["id"][:], kind="stable")
-            bad = [k for k in sorted(set(f) | set(g)) if k not in f or k not in g or f[k].dtype != g[k].dtype
-                   or not np.array_equal(f[k][:][oa], g[k][:][ob])]
-            if f.attrs["step"] != g.attrs["step"] or f.attrs["time"] != g.attrs["time"]:
-                bad.append("step/time attributes")
-            print(f"{pa.split('/')[-1]}: step {f.attrs['step']}, t {f.attrs['time']:.6f}, {len(oa)} particles: "
-                  + ("bitwise equal" if not bad else "DIFFERENT: " + ", ".join(bad)))
-            ok = ok and not bad
+        f, g = fields.read_frame(pa), fields.read_frame(pb)
+        bad = different(f, g)
+        if f["step"] != g["step"] or f["time"] != g["time"]:
+            bad.append("step/time attributes")
+        print(f"{os.path.basename(pa)}: step {f['step']}, t {f['time']:.6f}, {len(f['id'])} particles: "
+              + ("bitwise equal" if not bad else "DIFFERENT: " + ", ".join(bad)))
+        ok = ok and not bad
     return ok
 
 
@@ -48,13 +58,11 @@ if args.exact:
 
 
 def load(d):
-    files = sorted(glob.glob(d + "/fields/[0-9]*.h5"))
-    if not files:
+    if not fields.field_files(d):
         sys.exit("FAIL: no output in " + d)
-    with h5py.File(files[-1], "r") as f:
-        ids = f["id"][:]
-        o = np.argsort(ids)
-        return f.attrs["step"], ids[o], f["position"][:][o], f["pressure"][:][o], f["velocity"][:][o]
+    f = fields.read_last(d, ("id", "position", "pressure", "velocity"))
+    s = fields.by_id(f, ("id", "position", "pressure", "velocity"))
+    return f["step"], s["id"], s["position"], s["pressure"], s["velocity"]
 
 
 sa, ia, xa, pa, va = load(args.a)
@@ -72,25 +80,27 @@ if ep > args.rtol or ex > args.rtol:
     ok = False
 
 
+VALUES = {"probes": ["pressure"], "gauges": ["height"], "bodies": ["position", "velocity", "force"]}
+
+
 def compare_series(a, b):
-    import os
-    pa, pb = a + "/series.h5", b + "/series.h5"
-    if not (os.path.exists(pa) or os.path.exists(pb)):
+    if not (series.has_series(a) or series.has_series(b)):
         return True
+    sa, sb = series.read_series(a), series.read_series(b)
     good = True
-    with h5py.File(pa, "r") as fa, h5py.File(pb, "r") as fb:
-        for top, names in (("probes", ["pressure"]), ("gauges", ["height"]), ("bodies", ["position", "velocity", "force"])):
-            for g in fa.get(top, {}):
-                ta, tb = fa[top][g]["time"][:], fb[top][g]["time"][:]
-                if len(ta) != len(tb) or np.abs(ta - tb).max(initial=0) > 1e-12 * max(1.0, ta.max(initial=0)):
-                    print(f"FAIL: {top}/{g}: different times")
-                    good = False
-                    continue
-                for n in names:
-                    xa, xb = fa[top][g][n][:], fb[top][g][n][:]
-                    e = np.abs(xa - xb).max(initial=0) / max(np.abs(xa).max(initial=0), 1e-30)
-                    print(f"series {top}/{g}/{n}: {len(ta)} rows, relative difference {e:.3e}")
-                    good = good and e <= args.rtol
+    for ga in sa.all_groups():
+        top, g = ga.kind, ga.name
+        gb = sb.group(top, g)
+        ta, tb = ga.time, gb.time
+        if len(ta) != len(tb) or np.abs(ta - tb).max(initial=0) > 1e-12 * max(1.0, ta.max(initial=0)):
+            print(f"FAIL: {top}/{g}: different times")
+            good = False
+            continue
+        for n in VALUES[top]:
+            xa, xb = ga[n], gb[n]
+            e = np.abs(xa - xb).max(initial=0) / max(np.abs(xa).max(initial=0), 1e-30)
+            print(f"series {top}/{g}/{n}: {len(ta)} rows, relative difference {e:.3e}")
+            good = good and e <= args.rtol
     return good
 
 
