@@ -12,7 +12,7 @@ MRMPS_DEBIAN_PACKAGES=(
   build-essential cmake ninja-build pkg-config
   petsc-dev libopenmpi-dev openmpi-bin libmetis-dev libhdf5-openmpi-dev
   libeigen3-dev libyaml-cpp-dev libgtest-dev
-  python3-h5py python3-matplotlib python3-numpy
+  python3-h5py python3-matplotlib python3-numpy python3-yaml
 )
 
 # Install any missing Debian packages (quick no-op when everything is present).
