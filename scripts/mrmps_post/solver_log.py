@@ -29,6 +29,11 @@ PHASE_KEYS = {"Neighbour search": "neighbours", "Halo and migration": "halo", "O
               "PPE assembly": "ppe_assembly", "PPE solve": "ppe_solve", "Output": "output", "Other": "other"}
 
 
+def _text(path):
+    with open(path, errors="replace") as f:
+        return f.read()
+
+
 def _find(pattern, text, cast=float, default=None):
     m = re.search(pattern, text, re.M)
     return cast(m.group(1)) if m else default
@@ -66,7 +71,7 @@ def seconds_per_step(wall, output_max, steps):
 
 def summary_from_log(path):
     """The summary.json structure of one log; raises ValueError when the log has no summary."""
-    text = open(path, errors="replace").read()
+    text = _text(path)
     head = re.search(r"^mrmps (\S+): case (\S+), (\d)D, (\d+) particles on (\d+) rank\(s\), l0 (\S+) m", text, re.M)
     # Steps of this run: the phase table's count (after a restart the "steps N" line is the
     # absolute step; the wall time and the phases cover only this run's steps).
@@ -118,5 +123,5 @@ def summary_from_log(path):
 def header(path):
     """{command, load, host} of the '# ...' lines that scripts/common.sh writes at the top of a
     log ("" for each one that is missing)."""
-    text = open(path, errors="replace").read()
+    text = _text(path)
     return {k: _find(rf"^# {k}: (.*)$", text, str, "") for k in ("command", "load", "host")}

@@ -25,7 +25,10 @@ def tasks(out):
 
 def _read(task, name):
     p = os.path.join(task, name)
-    return open(p).read() if os.path.exists(p) else None
+    if not os.path.exists(p):
+        return None
+    with open(p) as f:
+        return f.read()
 
 
 def swept(task):
