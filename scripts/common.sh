@@ -77,9 +77,9 @@ mrmps_load() { cut -d' ' -f1-3 /proc/loadavg; }
 
 # mrmps_bench_run NP STEPS OUTDIR LOG CASE [key=value ...] [-petsc_option value ...]
 # One timing run: STEPS steps (time.max_steps), no field output between the first and the last
-# state, solver output in LOG with '# command:' and '# load:' lines first (mrmps_post.solver_log
-# reads them; the numbers come from OUTDIR/summary.json, or from LOG for a solver that writes
-# none: the readers find OUTDIR as LOG without '.log', so callers name them so). Returns the
+# state, solver output in LOG with '# command:', '# load:', '# host:' and '# output: OUTDIR' lines
+# first (mrmps_post.solver_log reads them; the numbers come from OUTDIR/summary.json, found
+# through the '# output:' line, or from LOG for a solver that writes none). Returns the
 # solver's exit code. Used by scripts/bench, scripts/scaling, slurm/.
 mrmps_bench_run() {
   local np="$1" steps="$2" outdir log case_file
@@ -94,7 +94,8 @@ mrmps_bench_run() {
   mkdir -p "$(dirname "$log")"
   local env_note=""
   [[ -n "${OMPI_MCA_mpi_yield_when_idle:-}" ]] && env_note="OMPI_MCA_mpi_yield_when_idle=$OMPI_MCA_mpi_yield_when_idle "
-  { echo "# command: ${env_note}mpirun -np $np ${cmd[*]}"; echo "# load: $(mrmps_load)"; echo "# host: $(hostname), $(nproc) cores"; } > "$log"
+  { echo "# command: ${env_note}mpirun -np $np ${cmd[*]}"; echo "# load: $(mrmps_load)"; echo "# host: $(hostname), $(nproc) cores"
+    echo "# output: $outdir"; } > "$log"
   local rc=0
   (cd "$mrmps_root" && mrmps_mpirun "$np" "${cmd[@]}") >> "$log" 2>&1 || rc=$?
   return "$rc"

@@ -17,8 +17,8 @@ the log prints, in the same structure; what the log does not print is None. The 
   restarted at step S: ... (after a restart)
   output: DIR (N field files; ...)
 
-The run helpers of scripts/common.sh put '# command: ...', '# load: ...' and '# host: ...'
-lines at the top of the log (`header`).
+The run helpers of scripts/common.sh put '# command: ...', '# load: ...', '# host: ...' and
+'# output: OUTDIR' lines at the top of the log (`header`).
 """
 import os
 import re
@@ -120,8 +120,11 @@ def summary_from_log(path):
     }
 
 
+HEADER = ("command", "load", "host", "output")
+
+
 def header(path):
-    """{command, load, host} of the '# ...' lines that scripts/common.sh writes at the top of a
-    log ("" for each one that is missing)."""
+    """{command, load, host, output} of the '# ...' lines that scripts/common.sh writes at the
+    top of a log ("" for each one that is missing)."""
     text = _text(path)
-    return {k: _find(rf"^# {k}: (.*)$", text, str, "") for k in ("command", "load", "host")}
+    return {k: _find(rf"^# {k}: (.*)$", text, str, "") for k in HEADER}

@@ -13,8 +13,9 @@
 
 seconds_per_step is the time loop's wall time per step (wall minus the output phase, over
 steps_run). A run directory without summary.json (written by an older solver) gives the same
-structure from its solver log (mrmps_post.solver_log); the convention of the run helpers
-(scripts/common.sh) is that the log of run directory D is D.log.
+structure from its solver log (mrmps_post.solver_log). The run directory of a log is named by
+its '# output: DIR' line (scripts/common.sh, mrmps_bench_run), else it is the log's path
+without '.log' (the log of run directory D is D.log, as mrmps_validation_run writes it).
 """
 import json
 import os
@@ -60,11 +61,19 @@ def run_summary(outdir, log=None):
     return solver_log.summary_from_log(log)
 
 
+def run_dir_of_log(log):
+    """The run directory of a solver log: its '# output:' line, else its path without '.log'
+    (None when neither applies)."""
+    named = solver_log.header(log)["output"] if os.path.isfile(log) else ""
+    if named:
+        return named
+    return log[:-len(".log")] if log.endswith(".log") else None
+
+
 def for_log(log):
-    """The record of the run whose solver log is `log` (its run directory is the log's path
-    without '.log', whose summary.json is read when it exists)."""
-    outdir = log[:-len(".log")] if log.endswith(".log") else None
-    return run_summary(outdir, log)
+    """The record of the run whose solver log is `log`: the summary.json of its run directory
+    (run_dir_of_log) when there is one, else the log's own summary."""
+    return run_summary(run_dir_of_log(log), log)
 
 
 def phase(record, key):

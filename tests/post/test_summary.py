@@ -32,6 +32,16 @@ class SummaryFileTest(TempDirTest):
         self.assertEqual(summary.run_summary(run)["particles"]["total"], 3576)
         self.assertEqual(summary.for_log(run + ".log")["particles"]["total"], 3576)
 
+    def test_the_output_line_of_a_log_names_its_run_directory(self):
+        run = self.path("elsewhere", "o1")
+        write_summary(run, summary_record(ranks=4))
+        log = self.path("y1_1.log")
+        with open(log, "w") as f:
+            f.write(f"# output: {run}\n" + LOG)
+        self.assertEqual(summary.run_dir_of_log(log), run)
+        self.assertEqual(summary.for_log(log)["ranks"], 4)
+        self.assertEqual(summary.run_dir_of_log(self.path("plain.log")), self.path("plain"))
+
     def test_neither_summary_nor_log(self):
         with self.assertRaises(FileNotFoundError):
             summary.run_summary(self.path("nothing"))
