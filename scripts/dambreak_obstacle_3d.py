@@ -8,10 +8,10 @@ Reads OUTDIR/series.h5 (/probes/P1..P8, /gauges/H1..H4) and the experimental ser
 marin_spheric2_pressure_P1-P8_fullrate_0-2s.csv (peaks before 2 s), ..._every5th.csv (after),
 marin_spheric2_heights_every10th.csv (columns named by the gauge's x, GEOMETRY.md).
 The run's probes and gauges are compared by name (P1..P8 as in the pressure files) and by x
-(each experimental height column with the run's gauge nearest to its x, OUTDIR/resolved.yaml).
-When series.h5 has no gauges, the heights are computed from the field files with the solver's
-definition (mrmps_post.gauges.gauge_level), at the run's gauges or, for a case without
-gauges, at the experiment's x on the tank's centre line (named H1.. in order of x).
+(each experimental height column with the run's gauge at its x, OUTDIR/resolved.yaml).
+When series.h5 lacks one of them, the heights are computed from the field files with the
+solver's definition (mrmps_post.gauges.gauge_level), at the run's gauges or, where the case
+has none at an experimental x, at that x on the tank's centre line (named H1.. in order of x).
 
 Writes <prefix>_pressure.png (P1..P8 against t), <prefix>_heights.png (H1..H4),
 <prefix>_snapshots.png (side views of the central slice coloured by pressure) and <prefix>.md (peak pressure and
@@ -50,12 +50,17 @@ def experiment_heights(vdir):
 
 def gauge_points(run, xs):
     """{name: horizontal point} of the gauge compared with each experimental x: the run's gauge
-    nearest to that x, or H1.. at that x on the tank's centre line when the case has none."""
-    if run.gauges:
-        names = [min(run.gauges, key=lambda g: abs(run.gauges[g][0] - x)) for x in xs]
-        return {g: run.gauges[g] for g in names}
+    nearest to that x when it is within the coarsest particle size of it, else Hk (k-th x) at
+    that x on the tank's centre line."""
     y = float(run.tank.centre[1])
-    return {f"H{k + 1}": np.array([x, y]) for k, x in enumerate(xs)}
+    out = {}
+    for k, x in enumerate(xs):
+        near = min(run.gauges, key=lambda g: abs(run.gauges[g][0] - x), default=None)
+        if near is not None and abs(run.gauges[near][0] - x) <= max(run.levels):
+            out[near] = run.gauges[near]
+        else:
+            out[f"H{k + 1}"] = np.array([x, y])
+    return out
 
 
 def heights_from_fields(outdir, points, floor):

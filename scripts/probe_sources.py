@@ -9,7 +9,7 @@ the box centred on probe PROBE's position (read from OUTDIR/series.h5) with half
 many there are, how many of each particle size, the share of their volume (size^D) per size,
 and the range and median of their starting positions (from the first output, by `id`; in 3D
 x and z only: y runs across the tank).
-Used in docs/validation.md ("Session 13: P2 and the zones") to find which part of the
+Used in docs/validation.md (the 3D dam break: "P2 and the zones") to find which part of the
 column runs up to P2.
 """
 import argparse
