@@ -92,7 +92,7 @@ def main():
     for d in a.outdirs:
         if not series.has_series(d):
             sys.exit(f"dambreak_3d: no {series.series_path(d)}")
-    run = case.read_case(a.outdirs[0])
+    run = case.read_case_or_exit(a.outdirs[0], "dambreak_3d")
     height = a.height if a.height is not None else run.fluid_height()
     rho = a.rho if a.rho is not None else run.density
     scale_t, scale_p = np.sqrt(run.g / height), rho * run.g * height

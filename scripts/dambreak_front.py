@@ -87,7 +87,7 @@ def front_series(outdir):
 
 def column_width(outdir):
     """Width along x of the run's first fluid box (the water column)."""
-    return float(case.read_case(outdir).column().size[0])
+    return float(case.read_case_or_exit(outdir, "dambreak_front", "--column-width").column().size[0])
 
 
 def main(argv=None):

@@ -98,7 +98,7 @@ def main():
     if not series.has_series(a.outdir):
         sys.exit(f"dambreak_obstacle_3d: no {series.series_path(a.outdir)}")
     run = os.path.basename(os.path.normpath(a.outdir))
-    geo = case.read_case(a.outdir)
+    geo = case.read_case_or_exit(a.outdir, "dambreak_obstacle_3d")
     s = series.read_series(a.outdir)
     plt = plotting.pyplot()
 

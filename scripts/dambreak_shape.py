@@ -82,7 +82,7 @@ def main():
     ap.add_argument("--check", type=float, help="exit 1 if a mean distance exceeds CHECK times H")
     a = ap.parse_args()
     if a.height is None:
-        a.height = case.read_case(a.outdir).fluid_height()
+        a.height = case.read_case_or_exit(a.outdir, "dambreak_shape", "--height").fluid_height()
     ref = read_reference(a.validation)
     try:
         times = [round(float(t), 6) for t in a.times.split(",")]

@@ -74,7 +74,7 @@ def bulk(x, s):
 
 def measures(outdir):
     m = {}
-    obstacle = case.read_case(outdir).obstacles[0]
+    obstacle = case.read_case_or_exit(outdir, "obstacle_2d").obstacles[0]
     for t in (0.1, 0.2, 0.3):
         fr = frame_at(outdir, t)
         fl = fr["kind"] == fields.FLUID
@@ -135,7 +135,7 @@ def main():
     present = [(c, lab) for c, lab in CASES if fields.field_files(os.path.join(a.runs, c))]
     if not present:
         raise SystemExit(f"no runs in {a.runs}")
-    geo = case.read_case(os.path.join(a.runs, present[0][0]))
+    geo = case.read_case_or_exit(os.path.join(a.runs, present[0][0]), "obstacle_2d")
     lims = view(geo)
     plt = plotting.pyplot()
 

@@ -43,7 +43,7 @@ def main():
     ap.add_argument("--out-prefix")
     a = ap.parse_args()
     prefix = a.out_prefix or os.path.join(a.outdir, "water_entry")
-    run = case.read_case(a.outdir)
+    run = case.read_case_or_exit(a.outdir, "water_entry")
     try:
         g = series.read_series(a.outdir).body(a.body)
     except (FileNotFoundError, KeyError) as e:

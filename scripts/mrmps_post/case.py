@@ -126,3 +126,12 @@ class Case:
 def read_case(outdir):
     """Case of OUTDIR/resolved.yaml."""
     return Case(read_resolved(outdir))
+
+
+def read_case_or_exit(outdir, prog, instead=""):
+    """read_case for a command-line program: exits with its name and the message (and what to
+    give instead, e.g. an option) when OUTDIR has no resolved.yaml."""
+    try:
+        return read_case(outdir)
+    except FileNotFoundError as e:
+        raise SystemExit(f"{prog}: {e}" + (f"; give {instead}" if instead else ""))

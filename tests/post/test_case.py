@@ -55,6 +55,10 @@ class CaseTest(TempDirTest):
     def test_missing_file(self):
         with self.assertRaises(FileNotFoundError):
             case.read_case(self.path("nowhere"))
+        with self.assertRaises(SystemExit) as e:
+            case.read_case_or_exit(self.path("nowhere"), "front", "--column-width")
+        self.assertRegex(str(e.exception.code), r"^front: .*resolved.yaml does not exist.*; give --column-width$")
+        self.assertEqual(case.read_case_or_exit(self.dir, "front").dimension, 3)
 
     def test_nested_lookup_through_lists(self):
         p = case.read_resolved(self.dir)
