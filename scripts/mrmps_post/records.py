@@ -4,7 +4,8 @@
 (the CSV columns of those tables); `for_log(log)` does it for the run of a solver log, adding
 the '# command:' and '# load:' lines the run helpers write at its top. Phase times are totals
 over the run's steps in <stem>_min_s, <stem>_avg_s, <stem>_max_s; a summary phase without a
-column of its own (e.g. "operators") is added to "other".
+column of its own (e.g. "operators") is added to "other". The row keeps the whole summary
+under "summary" (not a CSV column) for the numbers without a column.
 """
 import os
 
@@ -54,6 +55,7 @@ def flatten(s, log="", head=None):
          "command": head.get("command", ""), "load": head.get("load", ""),
          "s_per_step": _num(s.get("seconds_per_step"))}
     r.update(_phase_totals(s.get("phases")))
+    r["summary"] = s  # the whole record, for numbers without a column
     r["load1"] = float(r["load"].split()[0].rstrip(",")) if r["load"] else float("nan")
     return r
 

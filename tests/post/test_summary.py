@@ -106,6 +106,8 @@ class RecordsTest(TempDirTest):
         self.assertAlmostEqual(r["other_avg_s"], 0.1 + 0.2)  # "operators" has no column: in "other"
         self.assertAlmostEqual(records.ms_per_step(r, "solve"), 1e3 * 1.2 / 40)
         self.assertTrue(math.isnan(r["load1"]))
+        self.assertEqual(r["summary"]["neighbours"]["per_particle"], 40.1)
+        self.assertNotIn("summary", records.csv_row(r))
 
     def test_a_missing_phase_is_nan_and_other_zero(self):
         s = summary_record()
