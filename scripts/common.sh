@@ -12,7 +12,7 @@ MRMPS_DEBIAN_PACKAGES=(
   build-essential cmake ninja-build pkg-config
   petsc-dev libopenmpi-dev openmpi-bin libmetis-dev libhdf5-openmpi-dev
   libeigen3-dev libyaml-cpp-dev libgtest-dev
-  python3-h5py python3-matplotlib python3-numpy
+  python3-h5py python3-matplotlib python3-numpy python3-yaml
 )
 
 # Install any missing Debian packages (quick no-op when everything is present).
@@ -77,8 +77,10 @@ mrmps_load() { cut -d' ' -f1-3 /proc/loadavg; }
 
 # mrmps_bench_run NP STEPS OUTDIR LOG CASE [key=value ...] [-petsc_option value ...]
 # One timing run: STEPS steps (time.max_steps), no field output between the first and the last
-# state, solver output in LOG with '# command:' and '# load:' lines first (scripts/mrmps_log.py
-# reads them). Returns the solver's exit code. Used by scripts/bench, scripts/scaling, slurm/.
+# state, solver output in LOG with '# command:', '# load:', '# host:' and '# output: OUTDIR' lines
+# first (mrmps_post.solver_log reads them; the numbers come from OUTDIR/summary.json, found
+# through the '# output:' line, or from LOG for a solver that writes none). Returns the
+# solver's exit code. Used by scripts/bench, scripts/scaling, slurm/.
 mrmps_bench_run() {
   local np="$1" steps="$2" outdir log case_file
   outdir="$(realpath -m "$3")"; log="$(realpath -m "$4")"; case_file="$(realpath -m "$5")"; shift 5
@@ -92,15 +94,16 @@ mrmps_bench_run() {
   mkdir -p "$(dirname "$log")"
   local env_note=""
   [[ -n "${OMPI_MCA_mpi_yield_when_idle:-}" ]] && env_note="OMPI_MCA_mpi_yield_when_idle=$OMPI_MCA_mpi_yield_when_idle "
-  { echo "# command: ${env_note}mpirun -np $np ${cmd[*]}"; echo "# load: $(mrmps_load)"; echo "# host: $(hostname), $(nproc) cores"; } > "$log"
+  { echo "# command: ${env_note}mpirun -np $np ${cmd[*]}"; echo "# load: $(mrmps_load)"; echo "# host: $(hostname), $(nproc) cores"
+    echo "# output: $outdir"; } > "$log"
   local rc=0
   (cd "$mrmps_root" && mrmps_mpirun "$np" "${cmd[@]}") >> "$log" 2>&1 || rc=$?
   return "$rc"
 }
 
 # mrmps_validation_run NP CASE OUTDIR [key=value ...]: one validation run of CASE into OUTDIR,
-# solver log in OUTDIR.log (the summary there gives steps, wall and CPU time), rank count in
-# OUTDIR/ranks. Exits with the solver's code when it fails.
+# solver log in OUTDIR.log (steps, wall and CPU time are in OUTDIR/summary.json, or at the end
+# of the log), rank count in OUTDIR/ranks. Exits with the solver's code when it fails.
 mrmps_validation_run() {
   local np="$1" case_file="$2" outdir="$3"; shift 3
   mkdir -p "$(dirname "$outdir")"
