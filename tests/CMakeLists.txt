@@ -8,10 +8,11 @@ endif()
 set(MRMPS_VALIDATION_DIR "${CMAKE_SOURCE_DIR}/../shared/validation" CACHE PATH
     "Experimental data (read only; not copied into the project)")
 
-# mpirun as root and with more ranks than cores (CI and sessions run as root on 2 cores).
+# mpirun as root and with more ranks than cores (CI runs as root on 2 cores).
 # mpi_yield_when_idle: ranks waiting in MPI yield the core (correctness tests, not timings:
 # busy-polling ranks on a loaded machine made run_dambreak_2d take over 20 min, 1.5 min quiet).
-set(MPI_TEST_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_btl_vader_single_copy_mechanism=none;OMPI_MCA_mpi_yield_when_idle=1")
+set(PYTHON_TEST_ENV "PYTHONPATH=${CMAKE_SOURCE_DIR}/scripts")  # the post-processing package mrmps_post
+set(MPI_TEST_ENV "${PYTHON_TEST_ENV};OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_btl_vader_single_copy_mechanism=none;OMPI_MCA_mpi_yield_when_idle=1")
 set(MPIRUN ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG})
 set(MPIRUN_PRE ${MPIEXEC_PREFLAGS} --oversubscribe --bind-to none)
 
@@ -29,6 +30,10 @@ target_compile_definitions(unit_tests PRIVATE MRMPS_CASES="${CMAKE_SOURCE_DIR}/c
                            MRMPS_DOCS="${CMAKE_SOURCE_DIR}/docs")
 add_test(NAME unit_tests COMMAND unit_tests)
 set_tests_properties(unit_numerics unit_tests PROPERTIES LABELS unit WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+# The post-processing package on small synthetic files.
+add_test(NAME unit_post COMMAND ${PYTHON_FOR_TESTS} -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/post
+         -t ${CMAKE_CURRENT_SOURCE_DIR}/post)
+set_tests_properties(unit_post PROPERTIES LABELS unit ENVIRONMENT "${PYTHON_TEST_ENV}")
 
 # The numerical core knows no MPI, PETSc, HDF5, METIS or YAML (cmake/check_layer.cmake, from
 # the compiler's dependency lists), and the check rejects a file that breaks the rule.
@@ -74,24 +79,21 @@ function(mrmps_run name np case)
 endfunction()
 function(mrmps_check name fixtures)
   add_test(NAME ${name} COMMAND ${PYTHON_FOR_TESTS} ${ARGN})
-  set_tests_properties(${name} PROPERTIES FIXTURES_REQUIRED "${fixtures}")
+  set_tests_properties(${name} PROPERTIES FIXTURES_REQUIRED "${fixtures}" ENVIRONMENT "${PYTHON_TEST_ENV}")
 endfunction()
 
-# Hydrostatic tanks at rest, 1 s, with the defaults (session 9: corrected gradient at re = 2.4 l0 on
-# the dynamic pressure, walls extrapolated from the fluid, dry walls continued hydrostatically;
-# docs/numerics.md, "Dry walls"). 2D, measured: bottom -1.14%, largest speed 0.00098 m/s
-# against 0.0172.
+# Hydrostatic tanks at rest, 1 s, with the defaults (docs/validation.md, "Hydrostatic tanks"):
+# bottom pressure within 2% of rho g H, the largest speed below 1% of sqrt(g H).
 mrmps_run(run_hydrostatic_2d 2 hydrostatic_2d.yaml)
 mrmps_check(check_hydrostatic_2d run_hydrostatic_2d ${CMAKE_CURRENT_SOURCE_DIR}/check_hydrostatic.py
             ${RUNS}/run_hydrostatic_2d --depth 0.3 --time 1.0)
-# 3D (H = 10 l0): measured -0.69%, 0.0016 m/s against 0.0099 (session 10's surface level,
-# docs/numerics.md; with P = 0 on the surface particles' centres the bottom was -2.7%).
+# 3D (H = 10 l0): with P = 0 on the surface particles' centres (free_surface.pressure: zero) the
+# bottom is -2.7%.
 mrmps_run(run_hydrostatic_3d 2 hydrostatic_3d.yaml)
 mrmps_check(check_hydrostatic_3d run_hydrostatic_3d ${CMAKE_CURRENT_SOURCE_DIR}/check_hydrostatic.py
             ${RUNS}/run_hydrostatic_3d --depth 0.1 --time 1.0)
 # The same tanks without side walls (geometry.periodic): a layer of water at rest, periodic in
-# every horizontal axis (session 8 found the wall-surface corners to be what kept the walled
-# tanks moving). 3D: -0.92%, 7e-5 m/s (session 10; -2.8% with P = 0 on the surface centres).
+# every horizontal axis.
 mrmps_run(run_hydrostatic_2d_periodic 2 hydrostatic_2d.yaml "geometry.periodic=[x]")
 mrmps_check(check_hydrostatic_2d_periodic run_hydrostatic_2d_periodic ${CMAKE_CURRENT_SOURCE_DIR}/check_hydrostatic.py
             ${RUNS}/run_hydrostatic_2d_periodic --depth 0.3 --time 1.0)
@@ -110,26 +112,23 @@ mrmps_run(run_dambreak_2d 2 dambreak_2d.yaml time.end=0.25 output.interval=0.005
 mrmps_check(check_dambreak_2d_front run_dambreak_2d ${CMAKE_SOURCE_DIR}/scripts/dambreak_front.py
             ${RUNS}/run_dambreak_2d --validation ${MRMPS_VALIDATION_DIR} --check 0.05 --check-sets ko96)
 # Energy of the same run (scripts/energy): an inviscid collapse keeps its mechanical energy. Up to
-# t = 0.1 s (T = 1.16, before the front thins to a few particles) it gained 0.07% with the
-# paper's operators (0.5% was set then, room for the step sequence of other rank counts and
-# machines), 0.42% with session 9's defaults and 0.48% with session 10's (the half-layer
-# surface pressure adds 0.07%): a narrow pass, left at 0.5% (docs/validation.md). Later the default
-# method loses energy at the thin front (3.5% by 0.145 s, docs/validation.md "Energy"), so the
-# check stops there.
+# t = 0.1 s (T = 1.16, before the front thins to a few particles) within 0.5%: the paper's
+# operators gain 0.07%, the defaults 0.48% (the half-layer surface pressure adds 0.07%), a
+# narrow pass (docs/validation.md, "Energy"). Later the thin front loses energy (3.5% by 0.145 s),
+# so the check stops there.
 mrmps_check(check_dambreak_2d_energy run_dambreak_2d ${CMAKE_SOURCE_DIR}/scripts/energy
             ${RUNS}/run_dambreak_2d --check-until 0.1 --tol 0.5)
 # Free-surface outline of the same run against the Koshizuka & Oka (1996) profiles at 0.1 s and
 # 0.2 s (scripts/dambreak_shape.py): mean distance of their outline points to ours within 5% of
-# the column height, the issue's 5% of the front test applied to the whole surface. Measured
-# 1.9% and 2.8% (docs/validation.md, "Free-surface shape"); the front wedge that runs ahead of
-# their blunt head at 0.2 s is most of the 2.8%.
+# the column height, the 5% of the front test applied to the whole surface (docs/validation.md,
+# "Free-surface shape"); the front wedge that runs ahead of their blunt head at 0.2 s is most
+# of the error at 0.2 s.
 mrmps_check(check_dambreak_2d_shape run_dambreak_2d ${CMAKE_SOURCE_DIR}/scripts/dambreak_shape.py
             ${RUNS}/run_dambreak_2d --validation ${MRMPS_VALIDATION_DIR} --times 0.1,0.2 --check 0.05)
 
-# Multi-resolution hydrostatic tank: fine bottom / coarse top (measured with the defaults:
-# bottom -0.31%, largest speed 0.0067 m/s, crossing 0.03 coarse spacings), and the reverse
-# (-0.09%, 0.0021 m/s, 0.10; it moved at 0.021 m/s at the interface before session 10's
-# ppe.laplacian_reference: hydrostatic).
+# Multi-resolution hydrostatic tank: fine bottom / coarse top, and the reverse; no particle
+# crosses the interface by more than a coarse spacing (with ppe.laplacian_reference: pressure the
+# reverse tank moves at 0.021 m/s at the interface).
 mrmps_run(run_hydrostatic_multires_2d 2 hydrostatic_multires_2d.yaml)
 mrmps_check(check_hydrostatic_multires_2d run_hydrostatic_multires_2d ${CMAKE_CURRENT_SOURCE_DIR}/check_hydrostatic.py
             ${RUNS}/run_hydrostatic_multires_2d --depth 0.3 --time 1.0 --interface 0.15)
@@ -140,35 +139,34 @@ mrmps_check(check_hydrostatic_multires_2d_reverse run_hydrostatic_multires_2d_re
             --depth 0.3 --time 1.0 --interface 0.15)
 
 # Pressure probes (series.h5) in the hydrostatic tank, 0.2 s at np 1 (np 2 in the invariance runs): the mean over
-# t >= 0.1 s within 2% of rho g depth at mid depth and near the bottom (measured: -0.66%
-# and -0.38%, sample std 0.5% and 0.34%; docs/validation.md).
+# t >= 0.1 s within 2% of rho g depth at mid depth and near the bottom (measured: -0.33%
+# and -0.17%, sample std 0.08% and 0.07%; docs/validation.md).
 mrmps_run(run_probes_2d 1 hydrostatic_2d.yaml time.end=0.2 output.interval=0.1)
 mrmps_check(check_probes_2d run_probes_2d ${CMAKE_CURRENT_SOURCE_DIR}/check_series.py probes ${RUNS}/run_probes_2d
             --expect mid:0.15 bottom:0.2875 --from 0.1 --tol 0.02)
 # Water-height gauges (gauges.hpp) in the 3D hydrostatic tank (depth 0.1 m, l0 = 0.01), 0.1 s at
 # np 1: every sample within l0/2 of the depth, the documented uncertainty of the level (top of
-# the connected column = particle centre + L/2; measured: 0.0980 .. 0.1000 m, the column settles
-# by 0.2 l0). G2 is off-centre with its own interval. series_to_csv writes their CSV files.
+# the connected column = particle centre + L/2; measured: 0.0997 .. 0.1000 m). G2 is off-centre
+# with its own interval. series_to_csv writes their CSV files.
 set(GAUGES_3D "gauges=[{name: G1, position: [0.1, 0.05]}, {name: G2, position: [0.035, 0.02], interval: 0.02}]")
 mrmps_run(run_gauges_3d 1 hydrostatic_3d.yaml time.end=0.1 output.interval=0.1 ${GAUGES_3D})
 mrmps_check(check_gauges_3d run_gauges_3d ${CMAKE_CURRENT_SOURCE_DIR}/check_series.py gauges ${RUNS}/run_gauges_3d
             --expect G1:0.1 G2:0.1 --tol 0.005)
 add_test(NAME series_to_csv_gauges COMMAND ${PYTHON_FOR_TESTS} ${CMAKE_SOURCE_DIR}/scripts/series_to_csv
          ${RUNS}/run_gauges_3d --out ${RUNS}/run_gauges_3d/csv)
-set_tests_properties(series_to_csv_gauges PROPERTIES FIXTURES_REQUIRED run_gauges_3d
+set_tests_properties(series_to_csv_gauges PROPERTIES FIXTURES_REQUIRED run_gauges_3d ENVIRONMENT "${PYTHON_TEST_ENV}"
                      PASS_REGULAR_EXPRESSION "gauge_G1.csv: [1-9][0-9]* rows[^\n]*\n[^\n]*gauge_G2.csv: 6 rows")
 # Smoke run of the MARIN dam break with a box (cases/dambreak_obstacle_3d/coarse.yaml, 38,939
 # particles): 10 steps at np 2, gauges every step. The reservoir gauge H4 reads the initial
 # depth 0.56 m within l0/2 = 0.02 m (the column has barely moved in 0.017 s), and at the field
-# outputs (steps 0 and 10) every gauge equals the level that scripts/validation_series.py
+# outputs (steps 0 and 10) every gauge equals the level that mrmps_post.gauges
 # computes from the field file, the definition the validation script uses for runs without gauges.
 mrmps_run(run_obstacle_3d_smoke 2 dambreak_obstacle_3d/coarse.yaml time.max_steps=10 output.interval=0
           output.every_steps=10 series.interval=0)
 mrmps_check(check_obstacle_3d_smoke run_obstacle_3d_smoke ${CMAKE_CURRENT_SOURCE_DIR}/check_series.py gauges
             ${RUNS}/run_obstacle_3d_smoke --expect H4:0.56 --tol 0.02 --fields)
 # A failing run keeps its series: time.dt 0.02 s makes a particle leave the domain in step 16
-# (exit 3; step 6 before session 10's surface level); the rows of t = 0 .. 0.3 were flushed at
-# the failure (no field output then).
+# (exit 3); the rows of t = 0 .. 0.3 were flushed at the failure (no field output then).
 add_test(NAME run_failing_series COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/expect_status.sh 3 ${MPIRUN} 2 ${MPIRUN_PRE}
          $<TARGET_FILE:mrmps> ${CMAKE_SOURCE_DIR}/cases/hydrostatic_2d.yaml output.dir=${RUNS}/run_failing_series
          time.dt=0.02)
@@ -183,12 +181,12 @@ mrmps_run(run_body_fall_2d 1 ../tests/data/body_fall_2d.yaml)
 mrmps_check(check_body_fall_2d run_body_fall_2d ${CMAKE_CURRENT_SOURCE_DIR}/check_series.py fall
             ${RUNS}/run_body_fall_2d --body B --dt 0.001)
 # A fixed box in the hydrostatic tank: the mean force over 0.1-0.2 s within 3% of rho g V
-# (measured +0.82%; 5-95 percentiles of the samples 48.1 .. 50.9 N against 49.05 N).
+# (measured -0.02%; the samples range over 48.7 .. 49.4 N against 49.05 N).
 mrmps_run(run_body_fixed_2d 1 body_fixed_2d.yaml time.end=0.2 output.interval=0.1)
 mrmps_check(check_body_fixed_2d run_body_fixed_2d ${CMAKE_CURRENT_SOURCE_DIR}/check_series.py buoyancy
             ${RUNS}/run_body_fixed_2d --body box --volume 0.005 --from 0.1 --tol 0.03)
 # The same box neutrally buoyant (density 1000) released at rest: within 0.5 l0 over 0.5 s
-# (measured with the defaults of session 9: 0.02 mm; 6.7 mm before, docs/validation.md).
+# (docs/validation.md, "Bodies").
 mrmps_run(run_body_neutral_2d 1 body_fixed_2d.yaml time.end=0.5 output.interval=0.1 bodies.0.motion=vertical)
 mrmps_check(check_body_neutral_2d run_body_neutral_2d ${CMAKE_CURRENT_SOURCE_DIR}/check_series.py drift
             ${RUNS}/run_body_neutral_2d --body box --max 0.0025)
@@ -196,7 +194,7 @@ mrmps_check(check_body_neutral_2d run_body_neutral_2d ${CMAKE_CURRENT_SOURCE_DIR
 # Momentum (docs/numerics.md "Rigid bodies"): water in a cup of three fixed boxes with a free
 # box in it, Eq 5 (ppe.gradient: symmetric) with body_force.method: reaction, no collisions or
 # viscosity, 20 steps: fluid + body momentum changes by gravity minus the cup's reported forces
-# (and the free body's guide) to 1e-12 M g (measured 6.7e-15 at np 1, 5.0e-15 at np 2; with
+# (and the free body's guide) to 1e-12 M g (measured 5e-16 at np 1; with
 # the default `min` gradient 0.92 M g, with nu = 1e-6 2.9e-6 M g: the viscous share of solids).
 foreach(np 1 2)
   mrmps_run(run_momentum_cup_np_${np} ${np} ../tests/data/momentum_cup_2d.yaml)
@@ -425,3 +423,31 @@ mrmps_bad(restart_dimension "key 'restart': .*it is a checkpoint of a 2D case, t
 mrmps_bad(restart_grid "key 'restart': .*its cell grid differs from this case's"
           ${CMAKE_SOURCE_DIR}/cases/dambreak_2d.yaml particles.spacing=0.008 restart=${CKPT20} output.dir=${RUNS}/bad_restart)
 set_tests_properties(bad_input_restart_dimension bad_input_restart_grid PROPERTIES FIXTURES_REQUIRED run_restart_first)
+
+# Stored regression references (tests/check_regression.py, which says how to regenerate them):
+# 100 steps of the coarse 2D dam break and of a body rising in the tank, at KSP rtol 1e-12.
+# Any change of results, however small, shows here; refactoring must leave them within 1e-9.
+set(REGRESSION_KEYS time.max_steps=100 output.interval=0 output.every_steps=100 -pressure_ksp_rtol 1e-12)
+mrmps_run(regression_run_dambreak_2d 2 dambreak_2d.yaml particles.spacing=0.008 ${REGRESSION_KEYS})
+mrmps_check(check_regression_dambreak_2d regression_run_dambreak_2d ${CMAKE_CURRENT_SOURCE_DIR}/check_regression.py
+            ${RUNS}/regression_run_dambreak_2d ${D}/regression_dambreak_2d.npz)
+mrmps_run(regression_run_body_2d 2 body_fixed_2d.yaml particles.spacing=0.01 bodies.0.motion=vertical
+          bodies.0.density=700 ${REGRESSION_KEYS})
+mrmps_check(check_regression_body_2d regression_run_body_2d ${CMAKE_CURRENT_SOURCE_DIR}/check_regression.py
+            ${RUNS}/regression_run_body_2d ${D}/regression_body_2d.npz)
+
+# Labels (scripts/test runs all but `long`; scripts/validate runs `validation`):
+#   unit: seconds, no MPI (set above); mpi: rank counts; validation: physics checks of the default
+#   suite; integration: short runs and their checks; long: excluded by default.
+function(mrmps_label label regex)
+  get_property(all DIRECTORY PROPERTY TESTS)
+  foreach(t ${all})
+    get_test_property(${t} LABELS has)
+    if(t MATCHES "${regex}" AND NOT has)
+      set_tests_properties(${t} PROPERTIES LABELS ${label})
+    endif()
+  endforeach()
+endfunction()
+mrmps_label(validation "hydrostatic|dambreak_2d_(front|energy|shape)|^run_dambreak_2d$|probes_2d|gauges_3d|body_(fall|fixed|neutral)|momentum_cup|periodic_(uniform|narrow)")
+mrmps_label(mpi "invariance|balance_(metis|skewed|fields)|periodic_np_|restart_np_1")
+mrmps_label(integration ".")
