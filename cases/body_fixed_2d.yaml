@@ -1,7 +1,7 @@
 # A fixed box held in the hydrostatic tank of hydrostatic_2d.yaml: 0.1 m x 0.05 m, centre at
 # 0.125 m depth. Check: the force of Eq 22 is the buoyancy rho g V = 49.05 N per metre of depth.
 #   build/mrmps cases/body_fixed_2d.yaml output.dir=runs/body_fixed_2d
-#   /usr/bin/python3 tests/check_series.py buoyancy runs/body_fixed_2d --body box --volume 0.005 --from 0.1
+#   PYTHONPATH=scripts /usr/bin/python3 tests/check_series.py buoyancy runs/body_fixed_2d --body box --volume 0.005 --from 0.1
 dimension: 2
 fluid:
   density: 1000.0

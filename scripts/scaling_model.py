@@ -26,7 +26,7 @@ shared machine only adds time), c_it = solve time / (N it) at 1 rank, g. Assumed
 measurable on a 2-core shared machine): alpha (message latency), beta (bandwidth), the
 allreduce latency (two scenarios, SCENARIOS: fast 2 us / 5 GB/s / 5 us, slow 20 us / 1 GB/s /
 30 us), E = 6 exchanges per step of b = 200 B per ghost (build_halo records plus
-velocity and pressure refreshes, src/solver.cpp), k_setup = 10 messages per AMG level.
+velocity and pressure refreshes, src/solver/simulation.cpp), k_setup = 10 messages per AMG level.
 Not in the model: load imbalance (balance.threshold keeps it below 1.10: multiply by that),
 memory bandwidth shared by the cores of a node, the growth of AMG set-up and operator
 complexity with R, the coarse-grid solve, OS noise. It is a PROJECTION, not a measurement.

@@ -7,16 +7,6 @@
 
 namespace mrmps {
 
-long CellGrid::cell_of(const Vec3& x) const {
-  std::array<long, 3> a{0, 0, 0};
-  for (int d = 0; d < dim; ++d) {
-    const double s = (x[d] - origin[d]) / h;
-    if (!(s >= 0) || s >= double(n[d])) return -1;  // also rejects NaN
-    a[d] = static_cast<long>(s);
-  }
-  return index(a);
-}
-
 void CellGrid::stencil(long c, std::vector<long>& out) const {
   out.clear();
   const auto a = coords(c);

@@ -106,6 +106,7 @@ void HaloPlan::build(const Partition& part, Particles& P) {
     std::vector<int> bytes;
     const std::vector<char> recv = neighbor_exchange(comm_, ranks_, send, &bytes);
     for (std::size_t s = 0; s < nn; ++s) recv_count_[s] = bytes[s] / static_cast<int>(rec);
+    P.reserve(P.size_all() + recv.size() / rec);
     for (std::size_t k = 0; k < recv.size(); k += rec) P.push_state(recv.data() + k);
   }
   add_images(P);

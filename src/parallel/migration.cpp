@@ -95,6 +95,7 @@ void MigrationPlan::apply(Particles& P) const {
   if (part.nranks() == 1) return;
   const std::vector<char> recv =
       neighbours_ ? neighbor_exchange(part.comm(), part.neighbor_ranks(), send, nullptr) : all_to_all(part.comm(), send);
+  P.reserve(P.size_all() + recv.size() / rec);
   for (std::size_t k = 0; k < recv.size(); k += rec) P.push_state(recv.data() + k);
   P.n_owned = P.size_all();
 }

@@ -88,7 +88,8 @@ static bool pc_is_hypre(KSP ksp) {
 }
 
 PressureSolver::PressureSolver(MPI_Comm comm, const PpeSettings& s, bool surface_hydrostatic, bool periodic)
-    : comm_(comm), s_(s), surface_hydrostatic_(surface_hydrostatic), periodic_(periodic), hypre_defaults_(insert_hypre_defaults()), ksp_(create_pressure_ksp(comm)),
+    : comm_(comm), s_(s), surface_hydrostatic_(surface_hydrostatic), periodic_(periodic),
+      hypre_defaults_(insert_hypre_defaults()), ksp_(create_pressure_ksp(comm)),
       hypre_(pc_is_hypre(ksp_)) {}
 
 PressureSolver::~PressureSolver() {
@@ -262,7 +263,9 @@ Mat SplitCsr::create(MPI_Comm comm, PetscInt n_global) {
 
 void PressureSolver::assemble(const MpsModel& m, const Particles& P, const NeighborList& nl,
                               const std::vector<double>& div_v, double dt) {
-  const PpeSettings& s = s_;
+  // Local copies: the inner loop writes memory the compiler cannot tell apart from members.
+  const PpeSettings s = s_;
+  const bool surface_hydrostatic = surface_hydrostatic_, periodic = periodic_;
   // The last step's hierarchy and matrices go first, so they never coexist with the new ones
   // (and the arrays of the matrices are free to be refilled).
   if (hypre_) check(KSPReset(ksp_), "KSPReset");
@@ -309,15 +312,15 @@ void PressureSolver::assemble(const MpsModel& m, const Particles& P, const Neigh
       if (P.ppe_row[j] >= 0) {
         a_rows_.add(P.ppe_row[j], -a);
         if (pj) p_rows_.add(P.ppe_row[j], -a);
-      } else if (is_solid(P.kind[j]) ? !s.walls_unknown : surface_hydrostatic_) {
+      } else if (is_solid(P.kind[j]) ? !s.walls_unknown : surface_hydrostatic) {
         dirichlet += a * P.pressure[j];  // known solid or surface pressure; else the surface adds 0
       }
     });
     // An isolated unknown with no PPE neighbour: P = 0.
     const bool isolated = !(diag > 0);
     const double a_diag = isolated ? 1.0 : diag;
-    a_rows_.end_row(k, a_diag, isolated, periodic_);
-    if (sparse_pc) p_rows_.end_row(k, pdiag > 0 ? pdiag : a_diag, isolated, periodic_);  // no near neighbour: A's
+    a_rows_.end_row(k, a_diag, isolated, periodic);
+    if (sparse_pc) p_rows_.end_row(k, pdiag > 0 ? pdiag : a_diag, isolated, periodic);  // no near neighbour: A's
     // Eq 9 source: velocity divergence and PND deviation, times -m_i.
     const double gamma = interface ? s.gamma_interface : s.gamma;
     const double src = s.divergence_relaxation * (1.0 - gamma) * m.rho / dt * div_v[i] -

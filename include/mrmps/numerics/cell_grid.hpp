@@ -19,7 +19,15 @@ struct CellGrid {
 
   long count() const { return n[0] * n[1] * n[2]; }
   /// Cell of a point, or -1 outside the grid (also for NaN).
-  long cell_of(const Vec3& x) const;
+  long cell_of(const Vec3& x) const {
+    std::array<long, 3> a{0, 0, 0};
+    for (int d = 0; d < dim; ++d) {
+      const double s = (x[d] - origin[d]) / h;
+      if (!(s >= 0) || s >= double(n[d])) return -1;
+      a[d] = static_cast<long>(s);
+    }
+    return index(a);
+  }
   std::array<long, 3> coords(long c) const { return {c % n[0], (c / n[0]) % n[1], c / (n[0] * n[1])}; }
   long index(const std::array<long, 3>& a) const { return a[0] + n[0] * (a[1] + n[1] * a[2]); }
   /// Cells of the 3^D stencil around c (c included), inside the grid.

@@ -79,6 +79,10 @@ struct Particles {
   void resize(std::size_t n) {
     fields(*this, [n](const char*, auto& v, FieldRole, const auto& fill) { v.resize(n, fill); });
   }
+  /// Room for n particles in every field (appending up to n then moves no memory).
+  void reserve(std::size_t n) {
+    fields(*this, [n](const char*, auto& v, FieldRole, const auto&) { v.reserve(n); });
+  }
   /// Drop ghosts: keep the owned range only.
   void drop_ghosts() { resize(n_owned); }
 
