@@ -68,7 +68,7 @@ add_library(mrmps_parallel STATIC src/parallel/collective.cpp src/parallel/parti
 target_include_directories(mrmps_parallel PUBLIC ${METIS_INCLUDE_DIR})
 target_link_libraries(mrmps_parallel PUBLIC mrmps_numerics MPI::MPI_CXX ${METIS_LIBRARY})
 
-add_library(mrmps_io STATIC src/io/files.cpp src/io/json.cpp src/io/hdf5_util.cpp src/io/fields.cpp
+add_library(mrmps_io STATIC src/io/files.cpp src/io/output_dir.cpp src/io/json.cpp src/io/hdf5_util.cpp src/io/fields.cpp
             src/io/checkpoint.cpp src/io/series.cpp)
 target_include_directories(mrmps_io PUBLIC ${HDF5_INCLUDE_DIRS})
 target_link_libraries(mrmps_io PUBLIC mrmps_parallel mrmps_setup ${HDF5_C_LIBRARIES})
@@ -89,6 +89,7 @@ add_library(mrmps_solver STATIC
   src/solver/simulation.cpp
   src/solver/simulation_checkpoint.cpp
   src/solver/run_summary.cpp
+  src/solver/preflight.cpp
   ${MRMPS_VERSION_CPP}
 )
 add_dependencies(mrmps_solver mrmps_version_file)

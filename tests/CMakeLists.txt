@@ -165,15 +165,16 @@ mrmps_run(run_obstacle_3d_smoke 2 dambreak_obstacle_3d/coarse.yaml time.max_step
           output.every_steps=10 series.interval=0)
 mrmps_check(check_obstacle_3d_smoke run_obstacle_3d_smoke ${CMAKE_CURRENT_SOURCE_DIR}/check_series.py gauges
             ${RUNS}/run_obstacle_3d_smoke --expect H4:0.56 --tol 0.02 --fields)
-# A failing run keeps its series: time.dt 0.02 s makes a particle leave the domain in step 16
-# (exit 3); the rows of t = 0 .. 0.3 were flushed at the failure (no field output then).
+# A failing run keeps its series: a box thrown down at 30 m/s splashes a fluid particle out of
+# the domain (exit 3, the message on stderr naming the step); the probe rows of every step
+# completed (every 0.002 s up to the failure) were flushed at the failure, and crash.h5 holds it.
 add_test(NAME run_failing_series COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/expect_status.sh 3 ${MPIRUN} 2 ${MPIRUN_PRE}
-         $<TARGET_FILE:mrmps> ${CMAKE_SOURCE_DIR}/cases/hydrostatic_2d.yaml output.dir=${RUNS}/run_failing_series
-         time.dt=0.02)
+         $<TARGET_FILE:mrmps> ${CMAKE_CURRENT_SOURCE_DIR}/data/body_fall_2d.yaml output.dir=${RUNS}/run_failing_series
+         bodies.0.velocity=-30 "probes=[{name: a, position: [0.2, 0.05]}]" series.interval=0.002)
 set_tests_properties(run_failing_series PROPERTIES ENVIRONMENT "${MPI_TEST_ENV}" FIXTURES_SETUP run_failing_series
-                     PROCESSORS 2)
+                     PROCESSORS 2 PASS_REGULAR_EXPRESSION "mrmps: error: step [0-9]+: particle id [0-9]+ .*left the domain")
 mrmps_check(check_failing_series run_failing_series ${CMAKE_CURRENT_SOURCE_DIR}/check_series.py failed
-            ${RUNS}/run_failing_series --times 0 0.02 0.04 0.06 0.08 0.1 0.12 0.14 0.16 0.18 0.2 0.22 0.24 0.26 0.28 0.3)
+            ${RUNS}/run_failing_series --interval 0.002)
 
 # Rigid body (docs/numerics.md "Rigid bodies"). Free fall in air, fixed dt: the discrete
 # solution of the integrator to 1e-12 (measured: 0 for the recurrence, 1.5e-14 closed form).
@@ -325,6 +326,72 @@ mrmps_bad(gauge_outside "key 'gauges.0.position': the gauge line lies outside th
           "gauges=[{name: G, position: [0.1, 0.5]}]")
 mrmps_bad(body_shape "line 17.*key 'bodies.0.shape': must be 'box', 'cylinder' or 'sphere'" ${D}/bad_body_shape.yaml)
 
+
+# Reliability (docs/output.md, "The output directory"). An earlier run (fields, series, two
+# checkpoints) that every refused run below must leave exactly as it was: bad input is found
+# before the output directory is touched.
+set(EARLIER ${RUNS}/run_earlier)
+mrmps_run(run_earlier 1 hydrostatic_2d.yaml time.max_steps=4 output.interval=0 output.every_steps=2
+          checkpoint.every_steps=2 "probes=[{name: a, position: [0.2, 0.1]}]")
+function(mrmps_refused name regex)
+  add_test(NAME refused_${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/refusal.sh ${EARLIER} "${regex}"
+           $<TARGET_FILE:mrmps> ${ARGN})
+  set_tests_properties(refused_${name} PROPERTIES ENVIRONMENT "${MPI_TEST_ENV}" FIXTURES_REQUIRED run_earlier
+                       RESOURCE_LOCK run_earlier)
+endfunction()
+set(H2 ${CMAKE_SOURCE_DIR}/cases/hydrostatic_2d.yaml output.dir=${EARLIER})
+mrmps_refused(petsc_name "unknown PETSc option.*-pressure_ksp_rtoll" ${H2} -pressure_ksp_rtoll 1e-3)
+mrmps_refused(petsc_value "PETSc option '-pressure_ksp_rtol abc' rejected: .*no numeric value" ${H2} -pressure_ksp_rtol abc)
+mrmps_refused(petsc_type "PETSc option '-pressure_ksp_type nonsense' rejected: .*KSP type" ${H2} -pressure_ksp_type nonsense)
+mrmps_refused(spacing_memory "key 'particles.spacing': the case makes up to .* particles, which need about .* GB, more than the"
+              ${H2} particles.spacing=1e-5)
+mrmps_refused(dt_unstable "key 'time.dt': the fixed step 1 s is larger than the stable step at rest" ${H2} time.dt=1.0)
+mrmps_refused(nan "command line override: key 'time.end': must be a finite number, got '.nan'" ${H2} time.end=.nan)
+mrmps_refused(stray_argument "argument 'time.end' is neither key=value" ${H2} time.end 0.05)
+mrmps_refused(index_overflow "list index 99999999999999999999 is out of range" ${H2}
+              "geometry.fluid.99999999999999999999.max=[0.4, 0.3]")
+mrmps_refused(fluid_empty "key 'geometry.fluid.0': the box holds no fluid particle" ${H2}
+              "geometry.fluid=[{min: [0.0, 0.0], max: [0.4, 0.001]}]")
+mrmps_refused(probe_outside "key 'probes.0.position': the probe lies outside the tank" ${H2}
+              "probes=[{name: a, position: [0.5, 0.1]}]")
+mrmps_refused(duplicate_key "key 'time.end' is given twice, on line 8 and on line 9"
+              ${D}/bad_duplicate_key.yaml output.dir=${EARLIER})
+mrmps_refused(restart_physics "cannot continue this case: the case changed since it was written: ppe.gamma \\(0.01 there, 0.02 here\\)"
+              ${H2} time.max_steps=8 restart=${EARLIER}/checkpoints/000002.h5 ppe.gamma=0.02)
+add_test(NAME damage_checkpoint COMMAND ${PYTHON_FOR_TESTS} ${CMAKE_CURRENT_SOURCE_DIR}/damage_checkpoint.py
+         ${EARLIER}/checkpoints/000002.h5 ${RUNS}/damaged_000002.h5)
+set_tests_properties(damage_checkpoint PROPERTIES FIXTURES_REQUIRED run_earlier FIXTURES_SETUP damaged_checkpoint)
+mrmps_refused(restart_damaged "checkpoint '.*damaged_000002.h5' is damaged: its data do not match the checksum"
+              ${H2} time.max_steps=8 restart=${RUNS}/damaged_000002.h5)
+set_tests_properties(refused_restart_damaged PROPERTIES FIXTURES_REQUIRED "run_earlier;damaged_checkpoint")
+# A restart from `latest` into another directory, changing ppe.gamma deliberately
+# (restart_allow): the series go on from the earlier run's rows.
+mrmps_run(run_restart_moved 1 hydrostatic_2d.yaml time.max_steps=8 output.interval=0 output.every_steps=2
+          "probes=[{name: a, position: [0.2, 0.1]}]" restart=${EARLIER}/checkpoints/latest ppe.gamma=0.02
+          "restart_allow=[ppe.gamma]")
+set_tests_properties(run_restart_moved PROPERTIES FIXTURES_REQUIRED run_earlier RESOURCE_LOCK run_earlier
+                     PASS_REGULAR_EXPRESSION "restart: .*checkpoints/latest names .*000004.h5")
+mrmps_check(check_restart_moved run_restart_moved ${CMAKE_CURRENT_SOURCE_DIR}/check_moved_restart.py ${EARLIER}
+            ${RUNS}/run_restart_moved)
+# A fresh run into the directory of a failed run: the failed run's files go, and the log names them.
+add_test(NAME run_fresh_after_failure COMMAND bash -c "$<TARGET_FILE:mrmps> ${CMAKE_CURRENT_SOURCE_DIR}/data/body_fall_2d.yaml \
+         output.dir=${RUNS}/fresh_after_failure bodies.0.velocity=-30 'probes=[{name: a, position: [0.2, 0.05]}]' \
+         series.interval=0.002 > ${RUNS}/fresh_after_failure.first.log 2>&1; \
+         test $? -eq 3 && $<TARGET_FILE:mrmps> ${CMAKE_CURRENT_SOURCE_DIR}/data/body_fall_2d.yaml \
+         output.dir=${RUNS}/fresh_after_failure 'probes=[{name: a, position: [0.2, 0.05]}]' time.max_steps=5 \
+         > ${RUNS}/fresh_after_failure.log 2>&1")
+set_tests_properties(run_fresh_after_failure PROPERTIES ENVIRONMENT "${MPI_TEST_ENV}" FIXTURES_SETUP fresh_after_failure)
+mrmps_check(check_fresh_after_failure fresh_after_failure ${CMAKE_CURRENT_SOURCE_DIR}/check_fresh_dir.py
+            ${RUNS}/fresh_after_failure ${RUNS}/fresh_after_failure.log)
+# A full disk: exit 3 naming the step, the file and the reason; every file written before stays valid.
+add_test(NAME full_disk COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/full_disk.sh $<TARGET_FILE:mrmps> ${CMAKE_SOURCE_DIR}/cases)
+set_tests_properties(full_disk PROPERTIES ENVIRONMENT "${MPI_TEST_ENV}" PROCESSORS 2 SKIP_RETURN_CODE 77)
+# An output path of 250 characters (Open MPI's lockedfile component overflowed a buffer on it).
+string(REPEAT "long_directory_name_" 11 LONG_NAME)
+mrmps_run(run_long_path 2 hydrostatic_2d.yaml time.max_steps=4 output.interval=0 output.every_steps=2
+          checkpoint.every_steps=2 output.dir=${RUNS}/${LONG_NAME})
+mrmps_check(check_long_path run_long_path ${CMAKE_CURRENT_SOURCE_DIR}/check_run_dir.py ${RUNS}/${LONG_NAME}
+            --status finished --checkpoint --min-fields 3)
 
 # slurm/ jobs run locally, as `bash slurm/X.sbatch` with the SLURM variables set by hand
 # (slurm/README.md), on the 1341-particle dam break: the files they write are checked.

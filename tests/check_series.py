@@ -9,8 +9,9 @@
       and increase. With --fields, also: at every field output, the level computed from the
       field file by mrmps_post.gauges (the post-processing definition) equals the
       gauge's row at that time to 1e-12 m (tank floor at z = 0, no obstacle under the line).
-  failed OUTDIR --times T0 T1 ...
-      the file opens and every probe holds exactly the rows at these times (a failed run).
+  failed OUTDIR --times T0 T1 ... | --interval DT
+      the file opens and every probe holds exactly the rows at these times (a failed run); with
+      --interval, the multiples of DT before the time of OUTDIR/crash.h5 (the steps completed).
   fall OUTDIR --body B --dt DT
       the body follows the discrete free fall of its integrator (semi-implicit Euler):
       v_{n+1} = v_n + dt g, z_{n+1} = z_n + dt v_{n+1}, i.e.
@@ -82,6 +83,7 @@ def main():
     ap.add_argument("outdir")
     ap.add_argument("--expect", nargs="*", default=[])
     ap.add_argument("--times", nargs="*", type=float, default=[])
+    ap.add_argument("--interval", type=float, default=0.0)
     ap.add_argument("--from", dest="t_from", type=float, default=0.0)
     ap.add_argument("--tol", type=float, default=0.02)
     ap.add_argument("--body", default="")
@@ -124,6 +126,10 @@ def main():
         if a.fields:
             fields_match_gauges(a.outdir, f)
     elif a.what == "failed":
+        if a.interval > 0:
+            t_fail = fields.read_frame(a.outdir + "/crash.h5", [])["time"]
+            a.times = [k * a.interval for k in range(int(t_fail / a.interval + 1)) if k * a.interval < t_fail - 1e-12]
+            print("crash.h5 at t = %.6f s: expected rows at %d multiples of %g s" % (t_fail, len(a.times), a.interval))
         if not f.names("probes"):
             fail("no probes in " + f.path)
         for name in f.names("probes"):

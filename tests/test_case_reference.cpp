@@ -80,6 +80,7 @@ CaseParams full_case() {
       "bodies=[{name: box, min: [0.25, 0.3], max: [0.3, 0.35], density: 500}, "
       "{name: cyl, shape: cylinder, centre: [0.3, 0.2], radius: 0.03, mass: 2, velocity: -1, motion: vertical}]",
       "petsc.pressure_ksp_rtol=1e-9",
+      "restart_allow=[ppe.gamma]",
   };
   return read_case(std::string(MRMPS_CASES) + "/hydrostatic_multires_2d.yaml", o);
 }

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <map>
 #include <filesystem>
 #include <set>
 #include <fstream>
@@ -24,6 +26,29 @@ bool is_index(const std::string& s) {
   return !s.empty() && s.find_first_not_of("0123456789") == std::string::npos;
 }
 
+/// The list index a path segment names (is_index); one too long to be any list's index is
+/// SIZE_MAX, which every range check rejects (std::stoul would throw out_of_range).
+std::size_t index_of(const std::string& s) { return s.size() > 9 ? SIZE_MAX : std::stoul(s); }
+
+/// Throw CaseError naming both lines when a map of the tree under `n` gives a key twice
+/// (yaml-cpp keeps the first silently). `where` names the source ("case file 'F'").
+void check_duplicates(const YAML::Node& n, const std::string& path, const std::string& where) {
+  if (n.IsMap()) {
+    std::map<std::string, int> line_of;
+    for (const auto& kv : n) {
+      const std::string key = kv.first.as<std::string>("?"), sub = path.empty() ? key : path + "." + key;
+      const int line = kv.first.Mark().line + 1;
+      const auto [it, fresh] = line_of.emplace(key, line);
+      if (!fresh)
+        throw CaseError(where + ": key '" + sub + "' is given twice, on line " + std::to_string(it->second) +
+                        " and on line " + std::to_string(line));
+      check_duplicates(kv.second, sub, where);
+    }
+  } else if (n.IsSequence()) {
+    for (std::size_t i = 0; i < n.size(); ++i) check_duplicates(n[i], path + "." + std::to_string(i), where);
+  }
+}
+
 std::string join(const std::string& a, const std::string& b) { return a.empty() ? b : a + "." + b; }
 
 }  // namespace
@@ -42,6 +67,7 @@ Config::Config(const std::string& file, const std::vector<std::string>& override
                     ": malformed YAML: " + e.msg);
   }
   if (!root_.IsMap()) throw CaseError("case file '" + file + "': the top level must be a map of keys");
+  check_duplicates(root_, "", "case file '" + file + "'");
   for (const auto& ov : overrides) {
     const auto eq = ov.find('=');
     if (eq == std::string::npos || eq == 0)
@@ -54,6 +80,7 @@ Config::Config(const std::string& file, const std::vector<std::string>& override
       throw CaseError("command line override of key '" + key + "': value '" + value +
                       "' is not valid YAML: " + e.msg);
     }
+    check_duplicates(v, key, "command line override of key '" + key + "'");
     // Walk down, creating maps as needed; numeric segments index sequences.
     const auto parts = split_path(key);
     YAML::Node parent;
@@ -61,10 +88,10 @@ Config::Config(const std::string& file, const std::vector<std::string>& override
     for (std::size_t k = 0; k + 1 < parts.size(); ++k) {
       YAML::Node next;
       if (is_index(parts[k]) && parent.IsSequence()) {
-        if (std::stoul(parts[k]) >= parent.size())
+        if (index_of(parts[k]) >= parent.size())
           throw CaseError("command line override of key '" + key + "': list index " + parts[k] +
-                          " is out of range");
-        next.reset(parent[std::stoul(parts[k])]);
+                          " is out of range (the list has " + std::to_string(parent.size()) + " entries)");
+        next.reset(parent[index_of(parts[k])]);
       } else {
         YAML::Node child = parent[parts[k]];
         if (!child.IsDefined() || child.IsNull()) parent[parts[k]] = YAML::Node(YAML::NodeType::Map);
@@ -74,9 +101,12 @@ Config::Config(const std::string& file, const std::vector<std::string>& override
       }
       parent.reset(next);
     }
-    if (is_index(parts.back()) && parent.IsSequence())
-      parent[std::stoul(parts.back())] = v;
-    else
+    if (is_index(parts.back()) && parent.IsSequence()) {
+      if (index_of(parts.back()) >= parent.size())
+        throw CaseError("command line override of key '" + key + "': list index " + parts.back() +
+                        " is out of range (the list has " + std::to_string(parent.size()) + " entries)");
+      parent[index_of(parts.back())] = v;
+    } else
       parent[parts.back()] = v;
     overridden_.insert(key);
   }
@@ -89,8 +119,8 @@ YAML::Node Config::lookup(const std::string& path) const {
   for (const auto& part : split_path(path)) {
     const YAML::Node& c = cur;  // const access never creates entries
     if (!c.IsDefined() || !(c.IsMap() || c.IsSequence())) return undefined;
-    if (c.IsSequence() && (!is_index(part) || std::stoul(part) >= c.size())) return undefined;
-    const YAML::Node next = c.IsSequence() ? c[std::stoul(part)] : c[part];
+    if (c.IsSequence() && (!is_index(part) || index_of(part) >= c.size())) return undefined;
+    const YAML::Node next = c.IsSequence() ? c[index_of(part)] : c[part];
     if (!next.IsDefined()) return undefined;  // also false for an invalid (missing) node
     cur.reset(next);
   }
@@ -118,6 +148,7 @@ void Config::fail(const std::string& path, const std::string& msg) const {
 void Config::record(const std::string& path, const std::string& value) {
   used_.insert(path);
   resolved_[path] = value;
+  sources_[path] = where(path);
 }
 
 YAML::Node Config::scalar(const std::string& path) const {
@@ -145,6 +176,7 @@ std::string format_number(double v) {
 
 double Config::get_double(const std::string& path, double def) {
   const double v = has(path) ? convert<double>(path, "a number") : def;
+  if (!std::isfinite(v)) fail(path, "must be a finite number, got '" + scalar(path).Scalar() + "'");
   record(path, format_number(v));
   return v;
 }
@@ -185,6 +217,7 @@ Vec3 Config::require_vec(const std::string& path, int dim) {
     } catch (const YAML::Exception&) {
       fail(path, "expected numbers, got '" + n[d].as<std::string>("?") + "'");
     }
+    if (!std::isfinite(v[d])) fail(path, "expected finite numbers, got '" + n[d].as<std::string>("?") + "'");
     s += (d ? ", " : "") + format_number(v[d]);
   }
   record(path, s + "]");

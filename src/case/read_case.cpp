@@ -24,6 +24,9 @@ KernelSettings read_kernel(Config& c, int dim) {
   require_positive(c, "kernel.re_lap", k.re_lap - 1.0);
   k.re = c.get_double("kernel.re", k.re);
   require_positive(c, "kernel.re", k.re - 1.0);
+  // The neighbour lists are built at the larger radius: a kernel.re beyond it would miss pairs.
+  if (k.re > k.re_lap)
+    c.fail("kernel.re", "must not exceed kernel.re_lap (" + format_number(k.re_lap) + "), got " + format_number(k.re));
   return k;
 }
 
@@ -55,6 +58,11 @@ FreeSurfaceSettings read_free_surface(Config& c) {
   s.hydrostatic_pressure =
       get_enum(c, "free_surface.pressure", s.hydrostatic_pressure, {{"zero", false}, {"hydrostatic", true}});
   s.dry_walls_air = get_enum(c, "free_surface.dry_walls", s.dry_walls_air, {{"air", true}, {"solid", false}});
+  if (!(s.pnd_low > 0 && s.pnd_low <= 1)) c.fail("free_surface.pnd_low", "must lie in (0, 1] (a fraction of n0)");
+  if (!(s.pnd_high >= s.pnd_low && s.pnd_high <= 1))
+    c.fail("free_surface.pnd_high", "must lie in [free_surface.pnd_low, 1] (a fraction of n0)");
+  require_positive(c, "free_surface.alpha", s.alpha);
+  if (!(s.wall_pnd > 0 && s.wall_pnd <= 1)) c.fail("free_surface.wall_pnd", "must lie in (0, 1] (a fraction of n0)");
   return s;
 }
 
@@ -98,14 +106,15 @@ TimeSettings read_time(Config& c) {
   t.dt = c.get_double("time.dt", t.dt);
   if (t.dt < 0) c.fail("time.dt", "must be positive (or 0 for the adaptive step)");
   t.courant = c.get_double("time.courant", t.courant);
-  require_positive(c, "time.courant", t.courant);
+  if (!(t.courant > 0 && t.courant <= 1)) c.fail("time.courant", "must lie in (0, 1]");
   t.pressure_courant = c.get_double("time.pressure_courant", t.pressure_courant);
-  require_positive(c, "time.pressure_courant", t.pressure_courant);
+  if (!(t.pressure_courant > 0 && t.pressure_courant <= 1)) c.fail("time.pressure_courant", "must lie in (0, 1]");
   t.dt_max = c.get_double("time.dt_max", t.dt_max);
   if (t.dt_max < 0) c.fail("time.dt_max", "must not be negative");
   t.viscous_factor = c.get_double("time.viscous_factor", t.viscous_factor);
-  require_positive(c, "time.viscous_factor", t.viscous_factor);
+  if (!(t.viscous_factor > 0 && t.viscous_factor <= 0.5)) c.fail("time.viscous_factor", "must lie in (0, 0.5]");
   t.max_steps = c.get_int("time.max_steps", static_cast<int>(t.max_steps));
+  if (t.max_steps < -1) c.fail("time.max_steps", "must be -1 (no limit) or a number of steps");
   return t;
 }
 
@@ -116,7 +125,9 @@ OutputSettings read_output(Config& c, const std::string& case_name, const TimeSe
   o.interval = c.get_double("output.interval", t.end / 20);  // derived default
   if (o.interval < 0) c.fail("output.interval", "must not be negative");
   o.every_steps = c.get_int("output.every_steps", static_cast<int>(o.every_steps));
+  if (o.every_steps < 0) c.fail("output.every_steps", "must not be negative (0: off)");
   o.progress_seconds = c.get_double("output.progress_seconds", o.progress_seconds);
+  require_positive(c, "output.progress_seconds", o.progress_seconds);
   return o;
 }
 
@@ -170,11 +181,14 @@ CaseParams read_case(const std::string& file, const std::vector<std::string>& ov
   p.bodies = read_bodies(c, D, p.geometry, spacing);
   p.checkpoint = read_checkpoint_settings(c);
   p.restart = c.get_string("restart", p.restart);
+  for (std::size_t k = 0, n = c.count("restart_allow"); k < n; ++k)
+    p.restart_allow.push_back(c.get_string("restart_allow." + std::to_string(k), ""));
   p.balance = read_balance(c, p.geometry);
   p.petsc = c.get_map("petsc");
   c.check_unknown();
   p.resolved_yaml = c.resolved_yaml();
   p.resolved = c.resolved();
+  p.sources = c.sources();
   return p;
 }
 

@@ -17,7 +17,7 @@ std::string read_name(Config& c, const std::string& path, std::set<std::string>&
   return name;
 }
 
-std::vector<ProbeSpec> read_probes(Config& c, int dim, double series_interval) {
+std::vector<ProbeSpec> read_probes(Config& c, int dim, const GeometrySettings& g, double series_interval) {
   std::vector<ProbeSpec> probes;
   std::set<std::string> names;
   const std::size_t n = c.count("probes");
@@ -26,6 +26,13 @@ std::vector<ProbeSpec> read_probes(Config& c, int dim, double series_interval) {
     ProbeSpec s;
     s.name = read_name(c, path + ".name", names);
     s.position = c.require_vec(path + ".position", dim);
+    // On the walls (a wall probe) or inside; up to the top of the domain (the headroom).
+    for (int d = 0; d < dim; ++d) {
+      const double hi = g.tank.max[d] + (d == dim - 1 ? g.headroom : 0.0);
+      if (!(s.position[d] >= g.tank.min[d] && s.position[d] <= hi))
+        c.fail(path + ".position", "the probe lies outside the tank (tank " + format_number(g.tank.min[d]) + " .. " +
+                                       format_number(hi) + " along axis " + std::to_string(d) + ")");
+    }
     s.interval = c.get_double(path + ".interval", series_interval);
     if (s.interval < 0) c.fail(path + ".interval", "must not be negative");
     probes.push_back(s);
@@ -106,7 +113,7 @@ SeriesSettings read_series(Config& c, int dim, const GeometrySettings& g) {
   for (const auto& b : g.fluid) H = std::max(H, b.max[v] - g.tank.min[v]);
   s.reference_height = c.get_double("series.reference_height", H);
   require_positive(c, "series.reference_height", s.reference_height);
-  s.probes = read_probes(c, dim, s.interval);
+  s.probes = read_probes(c, dim, g, s.interval);
   s.gauges = read_gauges(c, dim, g.tank, s.interval);
   return s;
 }

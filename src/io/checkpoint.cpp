@@ -8,7 +8,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
 
+#include "mrmps/io/checksum.hpp"
 #include "mrmps/io/files.hpp"
 #include "mrmps/io/hdf5_util.hpp"
 #include "mrmps/parallel/collective.hpp"
@@ -17,7 +21,10 @@ namespace mrmps {
 namespace {
 
 const char* const kFormat = "mrmps checkpoint";
-const int kVersion = 1;
+const int kVersion = 2;  // 2: with the attributes `checksum` and `parameters`
+
+/// Global rows read at a time when a checkpoint is verified on one rank.
+const std::size_t kChunkRows = 1 << 20;
 
 void write_string_attribute(hid_t loc, const char* name, const std::string& s) {
   const hid_t type = H5Tcopy(H5T_C_S1);
@@ -87,6 +94,108 @@ std::string checkpoint_name(long step) {
   char s[32];
   std::snprintf(s, sizeof s, "%06ld.h5", step);
   return s;
+}
+
+/// The checksum of the small datasets and the run-state attributes (the same on every rank).
+void add_header_checksum(Checksum& c, const RunState& run, const std::vector<int64_t>& counts,
+                         const std::vector<int>& cell_owners, const std::vector<double>& field_time,
+                         const std::vector<int64_t>& field_count) {
+  c.add("rank_count", counts, counts.size(), 0);
+  c.add("cell_owner", cell_owners, cell_owners.size(), 0);
+  c.add("field_time", field_time, field_time.size(), 0);
+  c.add("field_count", field_count, field_count.size(), 0);
+  c.add_value("step", run.step);
+  c.add_value("time", run.time);
+  c.add_value("dt", run.dt);
+  c.add_value("next_output", run.next_output);
+  c.add_value("p_ref", run.p_ref);
+  c.add_value("dt_start", run.dt_start);
+  c.add_value("ppe_iterations", run.ppe_iterations);
+  c.add_value("last_output_step", run.last_output_step);
+  c.add("body_state", run.bodies, run.bodies.size(), 0);
+  c.add("balance_state", run.balance, run.balance.size(), 0);
+}
+
+/// The resolved parameters as the attribute `parameters` holds them: "key: value" lines.
+std::string parameters_text(const std::map<std::string, std::string>& resolved) {
+  std::string s;
+  for (const auto& [key, value] : resolved) s += key + ": " + value + "\n";
+  return s;
+}
+
+std::map<std::string, std::string> parse_parameters(const std::string& text) {
+  std::map<std::string, std::string> out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    const std::size_t colon = line.find(": ");
+    if (colon != std::string::npos) out[line.substr(0, colon)] = line.substr(colon + 2);
+  }
+  return out;
+}
+
+/// Keys a restart may change: how long it runs, what it writes, how it is parallelised and
+/// solved (docs/output.md, "Restart").
+bool may_change(const std::string& key, const std::vector<std::string>& allowed) {
+  static const char* const kFree[] = {"time.end", "time.max_steps", "output.", "checkpoint.", "balance.",
+                                      "petsc.",   "restart",        "restart_allow"};
+  auto matches = [&](const std::string& k) {
+    return key == k || (!k.empty() && k.back() == '.' && key.rfind(k, 0) == 0) ||
+           key.rfind(k + ".", 0) == 0;
+  };
+  for (const char* k : kFree)
+    if (matches(k)) return true;
+  for (const auto& k : allowed)
+    if (matches(k)) return true;
+  return false;
+}
+
+/// The keys whose values differ between the checkpoint's run and this case (and may not).
+std::string changed_physics(const std::map<std::string, std::string>& before, const CaseParams& p) {
+  std::string list;
+  auto value = [](const std::map<std::string, std::string>& m, const std::string& k) {
+    const auto it = m.find(k);
+    return it == m.end() ? std::string("(not set)") : it->second;
+  };
+  std::set<std::string> keys;
+  for (const auto& [k, v] : before) keys.insert(k);
+  for (const auto& [k, v] : p.resolved) keys.insert(k);
+  int n = 0;
+  for (const auto& k : keys) {
+    const std::string a = value(before, k), b = value(p.resolved, k);
+    if (a == b || may_change(k, p.restart_allow)) continue;
+    if (n++ < 8) list += (list.empty() ? "" : ", ") + k + " (" + a + " there, " + b + " here)";
+  }
+  if (n > 8) list += " and " + std::to_string(n - 8) + " more";
+  return list;
+}
+
+/// Recompute the checksum of an open checkpoint from its datasets (serially, on one rank).
+uint64_t file_checksum(hid_t file, const RunState& run, const std::vector<FieldSeries::Entry>& fields) {
+  Checksum c;
+  const long long total = dataset_rows(file, "id");
+  if (total < 0) throw RunError("dataset id");
+  Particles P;
+  for (long long first = 0; first < total; first += kChunkRows) {
+    const std::size_t n = static_cast<std::size_t>(std::min<long long>(kChunkRows, total - first));
+    P.resize(n);
+    Particles::fields(P, FieldRole::kState, [&](const char* name, auto& v) {
+      read_field(file, name, first, n, v, false);
+      c.add(name, v, n, first);
+    });
+  }
+  const long long nr = dataset_rows(file, "rank_count"), nc = dataset_rows(file, "cell_owner");
+  if (nr < 0 || nc < 0) throw RunError("datasets rank_count, cell_owner");
+  std::vector<int64_t> counts(nr), fn;
+  std::vector<int> owners(nc);
+  std::vector<double> ft;
+  read_dataset(file, "rank_count", H5T_NATIVE_INT64, 0, nr, 1, counts.data(), false);
+  read_dataset(file, "cell_owner", H5T_NATIVE_INT32, 0, nc, 1, owners.data(), false);
+  for (const auto& e : fields) {
+    ft.push_back(e.time);
+    fn.push_back(e.n);
+  }
+  add_header_checksum(c, run, counts, owners, ft, fn);
+  return c.value();
 }
 
 /// The header attributes and the field-series entries (every rank reads all of them).
@@ -179,41 +288,7 @@ std::string write_checkpoint(MPI_Comm comm, const CaseParams& p, const CellGrid&
   MPI_Allreduce(&n, &total, 1, MPI_LONG_LONG, MPI_SUM, comm);
   std::vector<int64_t> counts(size, 0);
   const int64_t n64 = n;
-  MPI_Gather(&n64, 1, MPI_INT64_T, counts.data(), 1, MPI_INT64_T, 0, comm);
-
-  const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
-  H5Pset_fapl_mpio(fapl, comm, MPI_INFO_NULL);
-  const hid_t file = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
-  H5Pclose(fapl);
-  if (file < 0) throw RunError("cannot create checkpoint " + tmp);
-
-  // Header: format, case, run state, cell grid.
-  write_string_attribute(file, "format", kFormat);
-  write_string_attribute(file, "case_file", p.case_file);
-  const int64_t ints[] = {kVersion, p.dim, size, run.step, run.ppe_iterations, run.last_output_step};
-  const char* int_names[] = {"version", "dimension", "nranks", "step", "ppe_iterations", "last_output_step"};
-  for (int k = 0; k < 6; ++k) write_attribute(file, int_names[k], H5T_NATIVE_INT64, &ints[k]);
-  const double reals[] = {run.time, run.dt, run.next_output, run.p_ref, run.dt_start, grid.h};
-  const char* real_names[] = {"time", "dt", "next_output", "p_ref", "dt_start", "grid_h"};
-  for (int k = 0; k < 6; ++k) write_attribute(file, real_names[k], H5T_NATIVE_DOUBLE, &reals[k]);
-  const int64_t gn[3] = {grid.n[0], grid.n[1], grid.n[2]};
-  write_array_attribute(file, "grid_n", H5T_NATIVE_INT64, 3, gn);
-  write_array_attribute(file, "grid_origin", H5T_NATIVE_DOUBLE, 3, grid.origin.data());
-  const std::vector<double> levels = p.levels();
-  write_array_attribute(file, "levels", H5T_NATIVE_DOUBLE, levels.size(), levels.data());
-  if (!run.bodies.empty())
-    write_array_attribute(file, "body_state", H5T_NATIVE_DOUBLE, run.bodies.size(), run.bodies.data());
-  if (!run.balance.empty())
-    write_array_attribute(file, "balance_state", H5T_NATIVE_DOUBLE, run.balance.size(), run.balance.data());
-
-  // Particles: each rank's owned block, in its local order (rank order in the file).
-  write_particle_fields(file, total, offset, P, false);
-
-  // Partition and field series: rank 0 writes them whole.
-  const bool r0 = rank == 0;
-  write_dataset(file, "rank_count", H5T_NATIVE_INT64, size, 0, r0 ? size : 0, 1, counts.data());
-  write_dataset(file, "cell_owner", H5T_NATIVE_INT32, cell_owners.size(), 0, r0 ? cell_owners.size() : 0, 1,
-                cell_owners.data());
+  MPI_Allgather(&n64, 1, MPI_INT64_T, counts.data(), 1, MPI_INT64_T, comm);
   const hsize_t k = fields.size();
   std::vector<double> ft(k);
   std::vector<int64_t> fn(k);
@@ -221,17 +296,102 @@ std::string write_checkpoint(MPI_Comm comm, const CaseParams& p, const CellGrid&
     ft[j] = fields[j].time;
     fn[j] = fields[j].n;
   }
-  write_dataset(file, "field_time", H5T_NATIVE_DOUBLE, k, 0, r0 ? k : 0, 1, ft.data());
-  write_dataset(file, "field_count", H5T_NATIVE_INT64, k, 0, r0 ? k : 0, 1, fn.data());
-  h5check(H5Fclose(file), "H5Fclose");
-  MPI_Barrier(comm);
-  if (r0) {
-    commit_file(tmp, path);
-    const std::string latest = dir + "/latest";
-    write_text_file(latest, fs::absolute(path).lexically_normal().string() + "\n");
+  // The checksum: the particles' rows of every rank, then the header (the same on all ranks).
+  Checksum sum;
+  Particles::fields(P, FieldRole::kState,
+                    [&](const char* name, const auto& v) { sum.add(name, v, P.n_owned, static_cast<uint64_t>(offset)); });
+  uint64_t particles_sum = sum.value(), all_sum = 0;
+  MPI_Allreduce(&particles_sum, &all_sum, 1, MPI_UINT64_T, MPI_SUM, comm);
+  Checksum header;
+  add_header_checksum(header, run, counts, cell_owners, ft, fn);
+  header.combine(all_sum);
+  const uint64_t checksum = header.value();
+
+  std::string space;  // the particles' state and the partition, and room for HDF5's own data
+  if (rank == 0) try {
+      require_space(path, 1.05 * (double(total) * double(Particles::state_bytes()) + 4.0 * cell_owners.size()) + 2.5e5);
+    } catch (const RunError& e) {
+      space = e.what();
+    }
+  collective_error(comm, space);
+  const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+  H5Pset_fapl_mpio(fapl, comm, MPI_INFO_NULL);
+  const hid_t file = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
+  H5Pclose(fapl);
+  if (file < 0) collective_error(comm, "cannot create checkpoint " + tmp + ": " + hdf5_error_detail());
+  const bool r0 = rank == 0;
+  auto contents = [&] {  // everything after the file is created; a failure closes it (below)
+    // Header: format, case, run state, cell grid.
+    write_string_attribute(file, "format", kFormat);
+    write_string_attribute(file, "case_file", p.case_file);
+    const int64_t ints[] = {kVersion, p.dim, size, run.step, run.ppe_iterations, run.last_output_step};
+    const char* int_names[] = {"version", "dimension", "nranks", "step", "ppe_iterations", "last_output_step"};
+    for (int k = 0; k < 6; ++k) write_attribute(file, int_names[k], H5T_NATIVE_INT64, &ints[k]);
+    const double reals[] = {run.time, run.dt, run.next_output, run.p_ref, run.dt_start, grid.h};
+    const char* real_names[] = {"time", "dt", "next_output", "p_ref", "dt_start", "grid_h"};
+    for (int k = 0; k < 6; ++k) write_attribute(file, real_names[k], H5T_NATIVE_DOUBLE, &reals[k]);
+    const int64_t gn[3] = {grid.n[0], grid.n[1], grid.n[2]};
+    write_array_attribute(file, "grid_n", H5T_NATIVE_INT64, 3, gn);
+    write_array_attribute(file, "grid_origin", H5T_NATIVE_DOUBLE, 3, grid.origin.data());
+    const std::vector<double> levels = p.levels();
+    write_array_attribute(file, "levels", H5T_NATIVE_DOUBLE, levels.size(), levels.data());
+    if (!run.bodies.empty())
+      write_array_attribute(file, "body_state", H5T_NATIVE_DOUBLE, run.bodies.size(), run.bodies.data());
+    if (!run.balance.empty())
+      write_array_attribute(file, "balance_state", H5T_NATIVE_DOUBLE, run.balance.size(), run.balance.data());
+
+    // Particles: each rank's owned block, in its local order (rank order in the file).
+    write_particle_fields(file, total, offset, P, false);
+
+    // Partition and field series: rank 0 writes them whole.
+    write_dataset(file, "rank_count", H5T_NATIVE_INT64, size, 0, r0 ? size : 0, 1, counts.data());
+    write_dataset(file, "cell_owner", H5T_NATIVE_INT32, cell_owners.size(), 0, r0 ? cell_owners.size() : 0, 1,
+                  cell_owners.data());
+    write_dataset(file, "field_time", H5T_NATIVE_DOUBLE, k, 0, r0 ? k : 0, 1, ft.data());
+    write_dataset(file, "field_count", H5T_NATIVE_INT64, k, 0, r0 ? k : 0, 1, fn.data());
+    write_attribute(file, "checksum", H5T_NATIVE_UINT64, &checksum);
+    write_string_attribute(file, "parameters", parameters_text(p.resolved));
+  };
+  std::string error;
+  try {
+    contents();
+  } catch (const RunError& e) {
+    error = e.what();
   }
-  MPI_Barrier(comm);
+  if (!close_file(file) && error.empty()) error = "closing it: " + hdf5_error_detail();
+  int failed = error.empty() ? 0 : 1, any = 0;
+  MPI_Allreduce(&failed, &any, 1, MPI_INT, MPI_MAX, comm);
+  if (r0) {
+    if (any) std::remove(tmp.c_str());
+    else {
+      try {  // flushed before it takes its name; `latest` only then
+        sync_file(tmp);
+        commit_file(tmp, path);
+        write_text_file(dir + "/latest", fs::absolute(path).lexically_normal().string() + "\n");
+      } catch (const RunError& e) {
+        error = e.what();
+      }
+    }
+  }
+  collective_error(comm, error.empty() ? "" : "writing checkpoint " + path + ": " + error);
   return path;
+}
+
+std::string resolve_restart(const std::string& given) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::path p(given);
+  if (fs::is_directory(p, ec)) {
+    if (fs::is_regular_file(p / "checkpoints" / "latest", ec)) p = p / "checkpoints" / "latest";
+    else if (fs::is_regular_file(p / "latest", ec)) p = p / "latest";
+    else return given;
+  }
+  if (!fs::is_regular_file(p, ec) || fs::file_size(p, ec) > 4096 || H5Fis_hdf5(p.c_str()) > 0)
+    return p == fs::path(given) ? given : p.string();
+  std::ifstream in(p);
+  std::string line;
+  std::getline(in, line);
+  return !line.empty() && fs::is_regular_file(line, ec) ? line : given;
 }
 
 CheckpointInfo inspect_checkpoint(MPI_Comm comm, const std::string& path, const CaseParams& p,
@@ -261,7 +421,17 @@ CheckpointInfo inspect_checkpoint(MPI_Comm comm, const std::string& path, const 
         try {
           if (version != kVersion) throw RunError("version " + std::to_string(version));
           read_info(file, c, false);
-          const std::string why = incompatibility(file, c, p, grid);
+          uint64_t stored = 0;
+          if (!read_attribute(file, "checksum", H5T_NATIVE_UINT64, &stored)) throw RunError("attribute checksum");
+          std::string why = incompatibility(file, c, p, grid);
+          if (why.empty() && file_checksum(file, c.run, c.fields) != stored)
+            err = what + "is damaged: its data do not match the checksum written with it (a block changed or "
+                  "was lost after it was written); restart from an earlier checkpoint";
+          const std::string changed = changed_physics(parse_parameters(read_string_attribute(file, "parameters")), p);
+          if (err.empty() && why.empty() && !changed.empty())
+            why = "the case changed since it was written: " + changed +
+                  "; a restart continues the same run: give those values, or list the keys in restart_allow to "
+                  "change them deliberately";
           if (!why.empty()) err = what + "cannot continue this case: " + why;
         } catch (const RunError& e) {
           err = what + "is incomplete or of another format version (" + e.what() + ")";

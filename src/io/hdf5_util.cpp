@@ -2,14 +2,56 @@
 /// Collective datasets of rows and attributes in the parallel HDF5 files.
 #include "mrmps/io/hdf5_util.hpp"
 
+#include <mpi.h>
+
+#include <cerrno>
+#include <cstring>
 #include <string>
 
 #include "mrmps/errors.hpp"
 
 namespace mrmps {
 
+namespace {
+
+/// H5Ewalk2 callback (walking upward, from the innermost entry): keep the first description.
+herr_t keep_description(unsigned, const H5E_error2_t* err, void* out) {
+  auto* s = static_cast<std::string*>(out);
+  if (s->empty() && err->desc && *err->desc) *s = err->desc;
+  return 0;
+}
+
+}  // namespace
+
+std::string hdf5_error_detail() {
+  std::string innermost;
+  H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, keep_description, &innermost);
+  H5Eclear2(H5E_DEFAULT);
+  return innermost;
+}
+
+void quiet_hdf5_errors() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+
+namespace {
+bool g_unclosed_file = false;  ///< a file close failed (close_file)
+}  // namespace
+
+bool close_file(hid_t file) {
+  const bool ok = H5Fclose(file) >= 0;
+  g_unclosed_file = g_unclosed_file || !ok;
+  return ok;
+}
+
+bool close_hdf5() {
+  if (g_unclosed_file) return false;
+  H5close();
+  return true;
+}
+
 void h5check(herr_t e, const char* what) {
-  if (e < 0) throw RunError(std::string("HDF5 error in ") + what);
+  if (e >= 0) return;
+  const std::string detail = hdf5_error_detail();
+  throw RunError(std::string("HDF5 error in ") + what + (detail.empty() ? "" : ": " + detail));
 }
 
 void select_rows(hid_t fspace, hid_t mspace, const hsize_t* start, const hsize_t* count) {
@@ -21,23 +63,53 @@ void select_rows(hid_t fspace, hid_t mspace, const hsize_t* start, const hsize_t
   }
 }
 
+namespace {
+
+/// True on every rank when the call failed on some rank of the file's communicator: a write
+/// that fails on one rank (a full disk) must stop all of them before the next collective call.
+bool failed_anywhere(hid_t file, bool failed_here) {
+  const hid_t fapl = H5Fget_access_plist(file);
+  MPI_Comm comm = MPI_COMM_NULL;
+  MPI_Info info = MPI_INFO_NULL;
+  const bool parallel = fapl >= 0 && H5Pget_driver(fapl) == H5FD_MPIO && H5Pget_fapl_mpio(fapl, &comm, &info) >= 0;
+  if (fapl >= 0) H5Pclose(fapl);
+  if (!parallel) return failed_here;
+  int mine = failed_here ? 1 : 0, any = 0;
+  MPI_Allreduce(&mine, &any, 1, MPI_INT, MPI_MAX, comm);
+  MPI_Comm_free(&comm);
+  if (info != MPI_INFO_NULL) MPI_Info_free(&info);
+  return any != 0;
+}
+
+}  // namespace
+
 void write_dataset(hid_t file, const char* name, hid_t type, hsize_t total, hsize_t offset, hsize_t n,
                    hsize_t cols, const void* data) {
   const int rank = cols > 1 ? 2 : 1;
   hsize_t dims[2] = {total, cols}, start[2] = {offset, 0}, count[2] = {n, cols};
   const hid_t fspace = H5Screate_simple(rank, dims, nullptr);
   const hid_t dset = H5Dcreate2(file, name, type, fspace, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  if (dset < 0) throw RunError(std::string("HDF5: cannot create dataset ") + name);
-  const hid_t mspace = H5Screate_simple(rank, count, nullptr);
-  select_rows(fspace, mspace, start, count);
-  const hid_t xfer = H5Pcreate(H5P_DATASET_XFER);
-  H5Pset_dxpl_mpio(xfer, H5FD_MPIO_COLLECTIVE);
-  const herr_t e = H5Dwrite(dset, type, mspace, fspace, xfer, data);
-  H5Pclose(xfer);
-  H5Sclose(mspace);
+  herr_t e = dset < 0 ? -1 : 0;
+  if (dset >= 0) {
+    const hid_t mspace = H5Screate_simple(rank, count, nullptr);
+    select_rows(fspace, mspace, start, count);
+    const hid_t xfer = H5Pcreate(H5P_DATASET_XFER);
+    H5Pset_dxpl_mpio(xfer, H5FD_MPIO_COLLECTIVE);
+    errno = 0;
+    e = H5Dwrite(dset, type, mspace, fspace, xfer, data);
+    H5Pclose(xfer);
+    H5Sclose(mspace);
+    H5Dclose(dset);
+  }
   H5Sclose(fspace);
-  H5Dclose(dset);
-  h5check(e, name);
+  // The system's reason: HDF5's stack often has none for a failed MPI-IO write, errno does.
+  const int sys = errno;
+  std::string detail = e < 0 ? hdf5_error_detail() : "";
+  if (e < 0 && sys != 0) detail += (detail.empty() ? "" : "; ") + std::string(std::strerror(sys));
+  // The ranks where it failed name the reason; the others throw an empty message, so that
+  // collective_error reports a rank that knows why.
+  if (failed_anywhere(file, e < 0))
+    throw RunError(e < 0 ? std::string("HDF5 error in ") + name + (detail.empty() ? "" : ": " + detail) : "");
 }
 
 void read_dataset(hid_t file, const char* name, hid_t type, hsize_t offset, hsize_t n, hsize_t cols, void* data,

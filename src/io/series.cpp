@@ -7,6 +7,7 @@
 
 #include "mrmps/errors.hpp"
 #include "mrmps/io/files.hpp"
+#include "mrmps/io/hdf5_util.hpp"
 
 namespace mrmps {
 namespace {
@@ -15,16 +16,27 @@ const hsize_t kChunkRows = 256;
 const char* const kGroups[] = {"/probes", "/gauges", "/bodies"};
 
 void h5check(herr_t e, const std::string& what) {
-  if (e < 0) throw RunError("HDF5 error in series.h5: " + what);
+  if (e >= 0) return;
+  const std::string detail = hdf5_error_detail();
+  throw RunError("HDF5 error in series.h5: " + what + (detail.empty() ? "" : ": " + detail));
 }
 
 /// The file, opened for writing, closed by the destructor.
 struct File {
   hid_t id;
-  explicit File(const std::string& path) : id(H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT)) {
-    if (id < 0) throw RunError("cannot open " + path + " for writing");
+  std::string path;
+  explicit File(const std::string& p) : id(H5Fopen(p.c_str(), H5F_ACC_RDWR, H5P_DEFAULT)), path(p) {
+    if (id < 0) throw RunError("cannot open " + path + " for writing: " + hdf5_error_detail());
   }
-  ~File() { H5Fclose(id); }
+  /// Close, reporting a failure (the destructor closes silently after an error).
+  void close() {
+    const hid_t f = id;
+    id = -1;
+    if (H5Fclose(f) < 0) throw RunError("cannot write " + path + ": " + hdf5_error_detail());
+  }
+  ~File() {
+    if (id >= 0) H5Fclose(id);
+  }
 };
 
 /// Rows of a dataset (its first dimension).
@@ -115,7 +127,8 @@ void SeriesWriter::create() {
     const hid_t id = H5Gcreate2(f, g, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
     h5check(id < 0 ? -1 : H5Gclose(id), std::string("create group ") + g);
   }
-  H5Fclose(f);
+  h5check(H5Fclose(f), "close " + tmp);
+  sync_file(tmp);
   commit_file(tmp, path_);
   series_.clear();
 }
@@ -228,6 +241,8 @@ void SeriesWriter::flush() {
     s.buffer.clear();
   }
   h5check(H5Fflush(f.id, H5F_SCOPE_GLOBAL), "flush");
+  f.close();
+  sync_file(path_);
 }
 
 }  // namespace mrmps

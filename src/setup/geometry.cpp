@@ -140,6 +140,54 @@ void add_fluid(const Lattice& lat, Particles& P, int64_t& next_id, const Particl
 
 }  // namespace
 
+double reference_pressure(const CaseParams& p) {
+  const int v = p.vertical();
+  double p_ref = 0;
+  for (const auto& b : p.geometry.fluid)
+    p_ref = std::max(p_ref, p.fluid.density * p.fluid.gravity.norm() * (b.max[v] - p.geometry.tank.min[v]));
+  return p_ref;
+}
+
+namespace {
+
+/// Lattice points of spacing L in box b: an upper bound (rounded up along every axis) with
+/// `round_up`, else the box's volume in lattice cells; 0 for an empty box.
+double lattice_points(const Box& b, double L, int dim, bool round_up) {
+  double n = 1;
+  for (int d = 0; d < dim; ++d) {
+    const double e = b.max[d] - b.min[d];
+    if (!(e >= 0)) return 0;
+    n *= e / L + (round_up ? 1 : 0);
+  }
+  return n;
+}
+
+Box overlap(const Box& a, const Box& b) { return Box{a.min.cwiseMax(b.min), a.max.cwiseMin(b.max)}; }
+
+Box grown(const Box& b, double t) { return Box{b.min - Vec3::Constant(t), b.max + Vec3::Constant(t)}; }
+
+}  // namespace
+
+double particle_count_bound(const CaseParams& p) {
+  const GeometrySettings& geo = p.geometry;
+  const int D = p.dim, v = p.vertical();
+  double n = 0;
+  for (const double L : p.levels()) {
+    // Where this level can have particles: everywhere (the background spacing) or its zones.
+    std::vector<Box> regions;
+    if (L == p.resolution.spacing) regions.push_back(grown(geo.tank, 1e9));
+    for (const Zone& z : p.resolution.zones)
+      if (z.spacing == L) regions.push_back(grown(z.box, (geo.wall_layers + 1) * L));
+    Box shell = grown(geo.tank, geo.wall_layers * L);  // the tank and its wall layers; the top is open
+    shell.max[v] = geo.tank.max[v];
+    for (const Box& r : regions) {
+      for (const Box& b : geo.fluid) n += lattice_points(overlap(b, r), L, D, true);
+      n += lattice_points(overlap(shell, r), L, D, false) - lattice_points(overlap(geo.tank, r), L, D, false);
+    }
+  }
+  return n;
+}
+
 CellGrid case_cell_grid(const CaseParams& p) {
   const GeometrySettings& geo = p.geometry;
   CellGrid g;

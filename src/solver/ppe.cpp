@@ -6,6 +6,7 @@
 #include <cmath>
 #include <tuple>
 #include <utility>
+#include <cctype>
 #include <sstream>
 
 namespace mrmps {
@@ -50,22 +51,30 @@ static bool option_set(const char* name) {
   return set;
 }
 
-/// Insert the BoomerAMG defaults the user did not set; returns the names inserted.
-static std::vector<std::string> insert_hypre_defaults() {
-  std::vector<std::string> inserted;
+/// The BoomerAMG defaults inserted so far (names without the dash): unused, and so not an
+/// error, when another preconditioner is chosen.
+static std::vector<std::string>& inserted_hypre_defaults() {
+  static std::vector<std::string> names;
+  return names;
+}
+
+/// Insert the BoomerAMG defaults the user did not set (once; later calls find them set).
+static void insert_hypre_defaults() {
   for (const HypreDefault& d : kHypreDefaults) {
     if (option_set(d.name) || (d.unless && option_set(d.unless))) continue;
     check(PetscOptionsSetValue(nullptr, d.name, d.value), "PetscOptionsSetValue");
-    inserted.push_back(d.name + 1);
+    inserted_hypre_defaults().push_back(d.name + 1);
   }
-  return inserted;
 }
 
 /// Create the pressure KSP: prefix pressure_, CG + BoomerAMG, rtol 1e-8, nonzero initial
 /// guess; KSPSetFromOptions last, so that every default can be overridden.
-static KSP create_pressure_ksp(MPI_Comm comm) {
+/// With `options`, the KSP and its PC read that options database instead of the global one.
+static KSP create_pressure_ksp(MPI_Comm comm, PetscOptions options = nullptr) {
+  insert_hypre_defaults();
   KSP ksp;
   check(KSPCreate(comm, &ksp), "KSPCreate");
+  if (options) check(PetscObjectSetOptions(reinterpret_cast<PetscObject>(ksp), options), "PetscObjectSetOptions");
   check(KSPSetOptionsPrefix(ksp, "pressure_"), "KSPSetOptionsPrefix");
   check(KSPSetType(ksp, KSPCG), "KSPSetType");
   PC pc;
@@ -89,7 +98,7 @@ static bool pc_is_hypre(KSP ksp) {
 
 PressureSolver::PressureSolver(MPI_Comm comm, const PpeSettings& s, bool surface_hydrostatic, bool periodic)
     : comm_(comm), s_(s), surface_hydrostatic_(surface_hydrostatic), periodic_(periodic),
-      hypre_defaults_(insert_hypre_defaults()), ksp_(create_pressure_ksp(comm)),
+      ksp_(create_pressure_ksp(comm)),
       hypre_(pc_is_hypre(ksp_)) {}
 
 PressureSolver::~PressureSolver() {
@@ -100,29 +109,95 @@ PressureSolver::~PressureSolver() {
   if (ksp_) KSPDestroy(&ksp_);
 }
 
-std::vector<std::string> PressureSolver::check_options() {
-  // A 1-row-per-rank identity: KSPSetUp reads the options of the KSP and its PC.
-  Mat A;
-  Vec x, b;
+namespace {
+
+/// The first PETSc error message while it is pushed (PetscPushErrorHandler), without printing.
+PetscErrorCode record_error(MPI_Comm, int, const char*, const char*, PetscErrorCode n, PetscErrorType p,
+                            const char* mess, void* ctx) {
+  auto* first = static_cast<std::string*>(ctx);
+  if (p == PETSC_ERROR_INITIAL && first->empty()) *first = mess ? mess : "";
+  return n;
+}
+
+/// Set up and run a throw-away pressure KSP (create_pressure_ksp) on a 1-row-per-rank identity,
+/// reading `options` (null: the global database), so that every option of the KSP and its PC
+/// is read. Returns PETSc's error message ("" on success); prints nothing.
+std::string try_pressure_ksp(MPI_Comm comm, PetscOptions options) {
+  std::string error;
+  PetscPushErrorHandler(record_error, &error);
   int r;
-  MPI_Comm_rank(comm_, &r);
+  MPI_Comm_rank(comm, &r);
   const PetscInt rank = r;
-  check(MatCreateAIJ(comm_, 1, 1, PETSC_DETERMINE, PETSC_DETERMINE, 1, nullptr, 0, nullptr, &A), "MatCreateAIJ");
-  check(MatSetValue(A, rank, rank, 1.0, INSERT_VALUES), "MatSetValue");
-  check(MatAssemblyBegin(A, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
-  check(MatAssemblyEnd(A, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
-  check(MatCreateVecs(A, &x, &b), "MatCreateVecs");
-  check(VecSet(b, 1.0), "VecSet");
-  check(VecSet(x, 0.0), "VecSet");
-  // A throw-away KSP configured like the real one, so the real one keeps no trace of it.
-  KSP ksp = create_pressure_ksp(comm_);
-  check(KSPSetOperators(ksp, A, A), "KSPSetOperators");
-  check(KSPSetUp(ksp), "KSPSetUp");
-  check(KSPSolve(ksp, b, x), "KSPSolve");
-  KSPDestroy(&ksp);
-  MatDestroy(&A);
-  VecDestroy(&x);
-  VecDestroy(&b);
+  Mat A = nullptr;
+  Vec x = nullptr, b = nullptr;
+  KSP ksp = nullptr;
+  bool failed = false;
+  try {
+    check(MatCreateAIJ(comm, 1, 1, PETSC_DETERMINE, PETSC_DETERMINE, 1, nullptr, 0, nullptr, &A), "MatCreateAIJ");
+    check(MatSetValue(A, rank, rank, 1.0, INSERT_VALUES), "MatSetValue");
+    check(MatAssemblyBegin(A, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
+    check(MatAssemblyEnd(A, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
+    check(MatCreateVecs(A, &x, &b), "MatCreateVecs");
+    check(VecSet(b, 1.0), "VecSet");
+    check(VecSet(x, 0.0), "VecSet");
+    ksp = create_pressure_ksp(comm, options);
+    check(KSPSetOperators(ksp, A, A), "KSPSetOperators");
+    check(KSPSetUp(ksp), "KSPSetUp");
+    check(KSPSolve(ksp, b, x), "KSPSolve");
+  } catch (const RunError& e) {
+    failed = true;
+    if (error.empty()) error = e.what();
+  }
+  if (ksp) KSPDestroy(&ksp);
+  if (A) MatDestroy(&A);
+  if (x) VecDestroy(&x);
+  if (b) VecDestroy(&b);
+  PetscPopErrorHandler();
+  return failed ? error : "";
+}
+
+/// The options of the global database as (name without the dash, value) pairs, in order.
+std::vector<std::pair<std::string, std::string>> all_options() {
+  char* text = nullptr;
+  check(PetscOptionsGetAll(nullptr, &text), "PetscOptionsGetAll");
+  std::istringstream in(text ? text : "");
+  PetscFree(text);
+  std::vector<std::pair<std::string, std::string>> out;
+  for (std::string token; in >> token;) {
+    const bool name = token.size() > 1 && token[0] == '-' && std::isalpha(static_cast<unsigned char>(token[1]));
+    if (name) out.emplace_back(token.substr(1), "");
+    else if (!out.empty()) out.back().second = token;
+  }
+  return out;
+}
+
+}  // namespace
+
+void check_pressure_options(MPI_Comm comm) {
+  insert_hypre_defaults();
+  const std::vector<std::string>& defaults = inserted_hypre_defaults();
+  const std::string failed = try_pressure_ksp(comm, nullptr);
+  if (!failed.empty()) {
+    // Name the option: the first prefix of the database's options that a KSP set up with
+    // them alone rejects.
+    const auto options = all_options();
+    PetscOptions some;
+    check(PetscOptionsCreate(&some), "PetscOptionsCreate");
+    std::string culprit;
+    for (const auto& [name, value] : options) {
+      check(PetscOptionsSetValue(some, ("-" + name).c_str(), value.empty() ? nullptr : value.c_str()),
+            "PetscOptionsSetValue");
+      if (!try_pressure_ksp(comm, some).empty()) {
+        culprit = "-" + name + (value.empty() ? "" : " " + value);
+        break;
+      }
+    }
+    PetscOptionsDestroy(&some);
+    std::string msg = failed;
+    while (!msg.empty() && (msg.back() == '\n' || msg.back() == ' ')) msg.pop_back();
+    throw CaseError(culprit.empty() ? "PETSc options of the pressure solver rejected: " + msg
+                                    : "PETSc option '" + culprit + "' rejected: " + msg);
+  }
   std::vector<std::string> unused;
   PetscInt n;
   char** names;
@@ -137,11 +212,14 @@ std::vector<std::string> PressureSolver::check_options() {
     bool ok = false;
     for (const char* l : later) ok = ok || name == l;
     // Our BoomerAMG defaults are unused when another preconditioner is chosen.
-    for (const auto& d : hypre_defaults_) ok = ok || name == d;
+    for (const auto& d : defaults) ok = ok || name == d;
     if (!ok) unused.push_back("-" + name);
   }
   PetscOptionsLeftRestore(nullptr, &n, &names, &values);
-  return unused;
+  if (unused.empty()) return;
+  std::string msg = "unknown PETSc option(s), not used by any solver:";
+  for (const auto& u : unused) msg += " " + u;
+  throw CaseError(msg + " (PETSc options of the pressure solver take the prefix -pressure_)");
 }
 
 PetscInt PressureSolver::number_unknowns(Particles& P, const HaloPlan& halo) {

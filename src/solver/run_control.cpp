@@ -4,7 +4,6 @@
 
 #include <csignal>
 #include <cmath>
-#include <fstream>
 
 #include "mrmps/errors.hpp"
 #include "mrmps/io/files.hpp"
@@ -69,13 +68,14 @@ void CheckpointSchedule::written(double t, double wall) {
 }
 
 void write_status(const std::string& out_dir, const std::string& status) {
-  const std::string path = out_dir + "/status", tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp);
-    f << status << "\n";
-    if (!f) throw RunError("cannot write " + tmp);
+  const std::string path = out_dir + "/status";
+  try {
+    write_text_file(path, status + "\n");
+  } catch (const RunError&) {
+    // A full disk has no block for the new file: the old one is rewritten in place (a few
+    // bytes), so that `failed` still reaches it. Without an old file the error stands.
+    overwrite_small_file(path, status + "\n");
   }
-  commit_file(tmp, path);
 }
 
 }  // namespace mrmps

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <iostream>
 #include <limits>
 
 #include <hdf5.h>
@@ -14,6 +15,7 @@
 #include "mrmps/parallel/collective.hpp"
 #include "mrmps/parallel/migration.hpp"
 #include "mrmps/setup/geometry.hpp"
+#include "mrmps/solver/time_step.hpp"
 
 namespace mrmps {
 
@@ -35,8 +37,7 @@ Simulation::Simulation(MPI_Comm comm, const CaseParams& p, std::ostream& log)
       probes_(p.series.probes), gauges_(p.series.gauges, p), bodies_(p.bodies.list, p.dim, p.bodies.force_method) {
   MPI_Comm_rank(comm_, &rank_);
   MPI_Comm_size(comm_, &nranks_);
-  check_petsc_options();
-  // Start-up ends here: MPI, PETSc, hypre (loaded by the options check) and HDF5 are
+  // Start-up ends here: MPI, PETSc, hypre (loaded by the options check, preflight.hpp) and HDF5 are
   // initialised, no particle exists yet. The summary's memory per particle is the peak RSS
   // above this (docs/performance.md, "Memory").
   H5open();
@@ -45,9 +46,7 @@ Simulation::Simulation(MPI_Comm comm, const CaseParams& p, std::ostream& log)
   wall_guard_ = WallGuard{p.collision.wall_guard, p.dim, geo.tank, geo.obstacles, p.collision.restitution,
                           geo.periodic.axis};
   l_min_ = p.finest();
-  for (const auto& b : geo.fluid)
-    p_ref_ = std::max(p_ref_,
-                      p.fluid.density * p.fluid.gravity.norm() * (b.max[p.vertical()] - geo.tank.min[p.vertical()]));
+  p_ref_ = reference_pressure(p);
 
   timers_.enter(kOther);
   const CellGrid grid = case_cell_grid(p);
@@ -62,16 +61,6 @@ Simulation::Simulation(MPI_Comm comm, const CaseParams& p, std::ostream& log)
                                              p.restart.empty() ? -1 : step_);
   if (!balance_history.empty()) balancer_->set_history(balance_history);  // bitwise restarts
   checkpoints_ = CheckpointSchedule(p.checkpoint.interval, p.checkpoint.wall_interval, p.checkpoint.every_steps);
-}
-
-void Simulation::check_petsc_options() {
-  // Before any work: an option no solver reads is bad input, reported like PETSc's
-  // -options_left. The check is collective and gives the same list on every rank.
-  const auto unused = ppe_.check_options();
-  if (unused.empty()) return;
-  std::string msg = "unknown PETSc option(s), not used by any solver:";
-  for (const auto& u : unused) msg += " " + u;
-  throw CaseError(msg + " (PETSc options of the pressure solver take the prefix -pressure_)");
 }
 
 void Simulation::make_domain(const CellGrid& grid) {
@@ -211,11 +200,7 @@ double Simulation::next_dt() {
   if (!std::isfinite(global))
     throw RunError("step " + std::to_string(step_) + ": velocity is not finite (NaN or Inf): the run blew up");
   if (ts.dt > 0) return ts.dt;
-  const double g = model_.gravity.norm();
-  double dt = ts.dt_max > 0 ? ts.dt_max : (g > 0 ? ts.courant * std::sqrt(l_min_ / g) : 1e-3);
-  if (global > 0) dt = std::min(dt, ts.courant * l_min_ / global);
-  if (c_pressure > 0) dt = std::min(dt, ts.pressure_courant * l_min_ / c_pressure);
-  if (model_.nu > 0) dt = std::min(dt, ts.viscous_factor * l_min_ * l_min_ / model_.nu);
+  const double dt = adaptive_dt(ts, l_min_, global, c_pressure, model_.nu, model_.gravity.norm());
   if (dt_start_ == 0) dt_start_ = dt;
   if (dt < 1e-4 * dt_start_)
     throw RunError("step " + std::to_string(step_) + ": the time step collapsed to " + std::to_string(dt) +
@@ -408,7 +393,10 @@ int Simulation::run() {
     flush_series();
   } catch (const RunError& e) {
     timers_.enter(kOther);
-    if (rank_ == 0) log_ << "\nerror: " << e.what() << "\n";
+    // Every failure names its step (a write error names its file and the system's reason).
+    const std::string what = e.what(), msg = what.rfind("step ", 0) == 0 ? what : "step " + std::to_string(step_) + ": " + what;
+    if (rank_ == 0) log_ << "\nerror: " << msg << "\n" << std::flush;
+    if (rank_ == 0 && &log_ != &std::cerr) std::cerr << "mrmps: error: " << msg << "\n";
     try {
       flush_series();  // the probe and body rows up to the failure
     } catch (const std::exception& e2) {

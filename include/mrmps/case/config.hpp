@@ -44,6 +44,8 @@ class Config {
   std::string resolved_yaml() const;
   /// Every key that was read with its value as YAML text (list entries by index: probes.0.name).
   const std::map<std::string, std::string>& resolved() const { return resolved_; }
+  /// Where every key that was read came from (where()); a default: the case file.
+  const std::map<std::string, std::string>& sources() const { return sources_; }
   const std::string& file() const { return file_; }
   const std::string& text() const { return text_; }
 
@@ -62,6 +64,7 @@ class Config {
   std::set<std::string> overridden_;
   std::set<std::string> used_;
   std::map<std::string, std::string> resolved_;
+  std::map<std::string, std::string> sources_;
 };
 
 /// The value of a key that must be one of the names of `names` (in the order the error lists

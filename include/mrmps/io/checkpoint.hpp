@@ -53,8 +53,16 @@ std::string write_checkpoint(MPI_Comm comm, const CaseParams& p, const CellGrid&
                              const std::vector<FieldSeries::Entry>& fields, const std::vector<int>& cell_owners,
                              const Particles& P);
 
+/// The checkpoint a restart= value names: a checkpoint file as it is; OUTDIR/checkpoints/latest
+/// (or any small text file whose first line names a file) the checkpoint it names; a run
+/// directory OUTDIR or OUTDIR/checkpoints its `latest`. Anything else is returned unchanged
+/// (inspect_checkpoint then says what is wrong with it).
+std::string resolve_restart(const std::string& given);
+
 /// Check that `path` (key 'restart') is a checkpoint this case can continue from: readable,
-/// of this dimension and cell grid. Collective; throws CaseError on every rank otherwise.
+/// of this dimension and cell grid, its data matching its checksum, and of the same physics
+/// (the resolved parameters it records against this case's, but for the keys a restart may
+/// change and those of restart_allow). Collective; throws CaseError on every rank otherwise.
 CheckpointInfo inspect_checkpoint(MPI_Comm comm, const std::string& path, const CaseParams& p,
                                   const CellGrid& grid);
 

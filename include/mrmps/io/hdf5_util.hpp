@@ -4,19 +4,33 @@
 /// collectively, and the particle fields of Particles::fields as datasets of their own names.
 #include <hdf5.h>
 
+#include <string>
 #include <vector>
 
 #include "mrmps/numerics/particles.hpp"
 
 namespace mrmps {
 
-/// Throw RunError naming `what` when an HDF5 call failed (e < 0).
+/// Throw RunError naming `what` when an HDF5 call failed (e < 0), with HDF5's innermost
+/// description of the failure (e.g. the system's reason of a failed write).
 void h5check(herr_t e, const char* what);
+/// HDF5's innermost description of the last failure ("" when none); clears the error stack.
+std::string hdf5_error_detail();
+/// Stop HDF5 from printing its error stack: mrmps reports the failure itself (h5check).
+void quiet_hdf5_errors();
+/// Close a file; false when HDF5 could not (the disk filled during the write). Such a file
+/// stays open inside HDF5, which crashes when it later tries again (close_hdf5).
+bool close_file(hid_t file);
+/// Close HDF5 while MPI still runs. Returns false when a file could not be closed before
+/// (close_file): then HDF5 is left as it is, since closing it would crash, and the caller ends
+/// the job with MPI_Abort instead of MPI_Finalize. Call before PetscFinalize.
+bool close_hdf5();
 /// Select rows [start[0], start[0] + count[0]) of the file space (the memory space is the
 /// whole of `mspace`); with no rows, select nothing in both.
 void select_rows(hid_t fspace, hid_t mspace, const hsize_t* start, const hsize_t* count);
 /// Write a dataset of `cols` columns (collective): global rows [offset, offset + n) from this
-/// rank, `total` rows in all.
+/// rank, `total` rows in all. When the write fails on any rank every rank throws RunError
+/// (with an empty message where it did not fail), so that none waits in the next call.
 void write_dataset(hid_t file, const char* name, hid_t type, hsize_t total, hsize_t offset, hsize_t n,
                    hsize_t cols, const void* data);
 /// Read rows [offset, offset + n) of a dataset of `cols` columns; collective when `parallel`.

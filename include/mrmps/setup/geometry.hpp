@@ -57,6 +57,16 @@ struct InitialSettings {
 /// it; cells are as large as the largest pair radius, so a halo of one cell is enough.
 CellGrid case_cell_grid(const CaseParams& p);
 
+/// The hydrostatic pressure at the floor of the deepest fluid box, rho |g| depth (the reference
+/// of the pressure-stiffness limit of the time step).
+double reference_pressure(const CaseParams& p);
+
+/// An upper bound of the number of particles the case generates (every level's lattice points
+/// in the fluid boxes where the level has zones, and a shell of geometry.tank.layers around
+/// the tank for every level), computed without generating them: a guard against sizes no
+/// machine holds.
+double particle_count_bound(const CaseParams& p);
+
 /// All initial particles of the case, in a deterministic order: solid (wall, dummy) first,
 /// then fluid (none inside a body), then the bodies' particles; `id` is the index in that order.
 /// Solid lattice points take their layer from the Chebyshev distance (in lattice steps)

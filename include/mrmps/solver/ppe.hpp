@@ -30,6 +30,12 @@ inline bool is_unknown_kind(int32_t kind, bool walls_unknown) {
 /// True for solid particles (wall, dummy, body): Dirichlet values in the PPE.
 inline bool is_solid(int32_t kind) { return kind != kFluid; }
 
+/// Before a run: set up a throw-away pressure KSP so that every PETSc option in the database
+/// is read (collective). Throws CaseError naming the option that PETSc rejects (an unknown
+/// solver type, a value that is not a number, ...), or the options no solver reads
+/// (misspelt or non-existent); inserts mrmps' BoomerAMG defaults the user did not set.
+void check_pressure_options(MPI_Comm comm);
+
 /// The local rows of a MATMPIAIJ matrix in PETSc's split CSR form: the diagonal block
 /// (columns of this rank's rows, numbered from the first of them) and the off-diagonal block
 /// (global columns), each row sorted by column. The matrix is created on these arrays without
@@ -95,15 +101,11 @@ class PressureSolver {
   /// The matrix the preconditioner is built on: the sparser one of ppe.preconditioner_radius, or A.
   Mat preconditioner_matrix() const { return Ap_ ? Ap_ : A_; }
   KSP ksp() const { return ksp_; }
-  /// Set up KSP on a trivial system so that every option is read, then report options
-  /// nobody used (misspelt or non-existent). Returns the unused option names.
-  std::vector<std::string> check_options();
 
  private:
   MPI_Comm comm_;
   PpeSettings s_;
   bool surface_hydrostatic_, periodic_;
-  std::vector<std::string> hypre_defaults_;  ///< BoomerAMG options mrmps inserted as defaults
   KSP ksp_ = nullptr;
   bool hypre_ = true;  ///< the preconditioner is hypre (options decide it once)
   Mat A_ = nullptr;

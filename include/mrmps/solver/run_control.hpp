@@ -47,7 +47,7 @@ class CheckpointSchedule {
 };
 
 /// Write `status` ("running", "finished", "interrupted", "failed") as the one line of
-/// OUTDIR/status, atomically (.tmp + rename). Call on one rank.
+/// OUTDIR/status, atomically (.tmp + fsync + rename; on a full disk in place). Call on one rank.
 void write_status(const std::string& out_dir, const std::string& status);
 
 }  // namespace mrmps

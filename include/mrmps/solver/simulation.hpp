@@ -73,7 +73,6 @@ class Simulation {
   bool checkpoint_or_stop();
   void initial_hydrostatic_pressure();
   void extrapolate_wall_pressures();
-  void check_petsc_options();  ///< throws CaseError naming the PETSc options no solver reads
   void refresh_neighbors(bool for_step = false);  ///< for_step: the lists a time step reads (dummies: fluid only)
   /// Sort the owned particles by cell of the neighbour-search grid and rebuild the halo.
   void rebuild_halo();
