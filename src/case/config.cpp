@@ -135,6 +135,9 @@ bool Config::has(const std::string& path) const {
 std::string Config::where(const std::string& path) const {
   for (const auto& o : overridden_)
     if (path == o || path.rfind(o + ".", 0) == 0) return "command line override";
+  // A key of the file whose part an override set (geometry.fluid.0 with geometry.fluid.0.max=...).
+  for (const auto& o : overridden_)
+    if (!path.empty() && o.rfind(path + ".", 0) == 0) return "command line override of '" + o + "'";
   const YAML::Node n = lookup(path);
   std::string s = "case file '" + file_ + "'";
   if (n.IsDefined() && n.Mark().line >= 0) s += ", line " + std::to_string(n.Mark().line + 1);
