@@ -21,7 +21,7 @@ Non-dimensionalisation: T = t*sqrt(2 g / L), Z = x_front / L, g = 9.81.
 For every reference data set the points with T in [0.5, 2.5] are compared with
 the linearly interpolated simulated Z(T); the relative error (Z_sim-Z_ref)/Z_ref
 is summarised (n, mean, max |.|, RMS) as a markdown table, printed and saved
-to <out-prefix>.md; the plot goes to <out-prefix>.png (default OUTDIR/front.*).
+to <out-prefix>.md (the numbers also to <out-prefix>.json); the plot goes to <out-prefix>.png (default OUTDIR/front.*).
 
 --check TOL exits 1 if max |rel. error| against any data set of --check-sets
 (default mm225,k95: Martin & Moyce (1952) a=2.25in and Koshizuka et al. (1995)
@@ -30,6 +30,7 @@ else prints PASS.
 Always exits 1 if the run has < 5 output files or does not reach T = 2.5.
 """
 import argparse
+import json
 import os
 import sys
 
@@ -42,10 +43,10 @@ T_LO, T_HI = 0.5, 2.5
 
 # (key, label, file, T column, Z column, is experiment, used by --check)
 DATASETS = [
-    ("mm225", "Martin & Moyce 1952, a=2.25in (exp.)",
+    ("mm225", "Martin & Moyce 1952, a = 2.25 in (exp.)",
      "martin_moyce_1952_front_a2.25in_n2eq2_openmps.csv",
      "T_t_sqrt_2g_over_a", "Z_x_over_a", True, True),
-    ("mm1125", "Martin & Moyce 1952, a=1.125in (exp.)",
+    ("mm1125", "Martin & Moyce 1952, a = 1.125 in (exp.)",
      "martin_moyce_1952_front_a1.125in_n2eq2_openmps.csv",
      "T_t_sqrt_2g_over_a", "Z_x_over_a", True, False),
     ("k95", "Koshizuka et al. 1995 (exp.)",
@@ -148,12 +149,16 @@ def main(argv=None):
           "| data set | n | mean rel. err | max abs rel. err | RMS rel. err |",
           "|---|---:|---:|---:|---:|"]
     for _, label, n, mean, mx, rms, _c in rows:
-        md.append(f"| {label} | {n} | {mean:+.4f} | {mx:.4f} | {rms:.4f} |")
+        md.append(f"| {label} | {n} | {mean:+.3f} | {mx:.3f} | {rms:.3f} |")
     table = "\n".join(md) + "\n"
     print(table)
     os.makedirs(os.path.dirname(os.path.abspath(prefix)), exist_ok=True)
     with open(prefix + ".md", "w") as fh:
         fh.write(table)
+    with open(prefix + ".json", "w") as fh:
+        json.dump({"column_width": L, "outputs": len(files), "T_range": [Tmin, Tmax], "window": [T_LO, T_HI],
+                   "sets": [{"key": key, "label": label, "n": n, "mean": mean, "max_abs": mx, "rms": rms}
+                            for key, label, n, mean, mx, rms, _c in rows]}, fh, indent=1)
 
     # Plot
     plt = plotting.pyplot()

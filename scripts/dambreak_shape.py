@@ -91,10 +91,11 @@ def main():
     missing = [t for t in times if t not in ref]
     if missing:
         sys.exit(f"dambreak_shape: no reference profile at t = {missing}; the file has {sorted(ref)}")
-    lines = [f"Free surface of {a.outdir} against Koshizuka & Oka (1996) ({REFERENCE})", "",
-             "| t (s) | output t (s) | reference points | mean distance (m) | largest (m) | mean / largest in % of H | "
-             "reach: mrmps / reference (m) |",
-             "|---|---|---|---|---|---|---|"]
+    lines = [f"Free surface of {a.outdir} against Koshizuka & Oka (1996) ({REFERENCE}); H = {a.height:g} m", "",
+             "| t (s) | their points | mean distance | largest | mean / largest in % of H | "
+             "reach along the floor: mrmps / theirs |",
+             "|---|---|---|---|---|---|"]
+    used = []
     panels = []
     failed = []
     for t in times:
@@ -107,12 +108,15 @@ def main():
         d = np.sqrt(((r[:, None, :] - edge[None, :, :]) ** 2).sum(axis=2)).min(axis=1)
         floor = x[:, 1] < 2 * l0
         reach_sim = x[floor, 0].max() if floor.any() else float("nan")
-        lines.append(f"| {t:.1f} | {tf:.4f} | {len(r)} | {d.mean():.4f} | {d.max():.4f} | "
+        lines.append(f"| {t:.1f} | {len(r)} | {1000 * d.mean():.1f} mm | {1000 * d.max():.1f} mm | "
                      f"{100 * d.mean() / a.height:.1f} / {100 * d.max() / a.height:.1f} | "
-                     f"{reach_sim:.3f} / {r[:, 0].max():.3f} |")
+                     f"{reach_sim:.3f} / {r[:, 0].max():.3f} m |")
+        used.append(f"{tf:.4f}")
         if a.check is not None and d.mean() > a.check * a.height:
             failed.append(t)
         panels.append((t, tf, x, r))
+    lines.append("")
+    lines.append(f"Field outputs used (s): {', '.join(used)}")
     text = "\n".join(lines)
     print(text)
     if a.out:

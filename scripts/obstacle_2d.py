@@ -21,9 +21,11 @@ Measures, per run:
 Writes DOCS/dambreak_obstacle_2d_snapshots.png (pressure, sizes to scale, 0.2 s and 0.3 s),
 DOCS/dambreak_obstacle_2d_front.png (front against time, and its difference from Uni-Fine),
 DOCS/dambreak_obstacle_2d_sizes.png (initial sizes of Multi, as the paper's Fig. 3) and
-DOCS/dambreak_obstacle_2d_table.md, and prints the table.
+DOCS/dambreak_obstacle_2d_table.md, and prints the table; the numbers also go to
+RUNS_DIR/obstacle_2d.json.
 """
 import argparse
+import json
 import os
 from collections import deque
 
@@ -193,6 +195,7 @@ def main():
     # The front over the whole run, against Uni-Fine at the same output times.
     hist = {c: front_history(os.path.join(a.runs, c)) for c, _ in present}
     notes = []
+    hist_stats = {}
     if "uni_fine" in hist and len(hist["uni_fine"]):
         tf, xf = hist["uni_fine"].T
         fig, (ax, ad) = plt.subplots(2, 1, figsize=(6, 5.5), sharex=True)
@@ -204,6 +207,8 @@ def main():
             ref_x = np.interp(t, tf, xf)
             rel = 100 * (x / ref_x - 1)
             ad.plot(t, rel, "o-", ms=3, label=lab)
+            hist_stats[c] = {"outputs": len(t), "t0": float(t[0]), "t1": float(t[-1]),
+                             "rms": float(np.sqrt(np.mean(rel ** 2))), "largest": float(np.abs(rel).max())}
             notes.append(f"{lab}: front against Uni-Fine at {len(t)} outputs, {t[0]:.2f}-{t[-1]:.2f} s: "
                          f"RMS {np.sqrt(np.mean(rel ** 2)):.1f}%, largest {np.abs(rel).max():.1f}%")
         ax.axhline(geo.obstacles[0].min[0], color="grey", lw=0.8, ls=":")
@@ -217,6 +222,9 @@ def main():
         fig.savefig(os.path.join(a.docs, "dambreak_obstacle_2d_front.png"), dpi=130)
         plt.close(fig)
     table = "\n".join(lines + [""] + notes)
+    with open(os.path.join(a.runs, "obstacle_2d.json"), "w") as f:  # the numbers, for scripts/validate --report
+        json.dump({"cases": [{"case": c, "label": lab, "measures": m, "cost": cost} for c, lab, m, cost in rows],
+                   "front_vs_uni_fine": hist_stats}, f, indent=1)
     print(table)
     with open(os.path.join(a.docs, "dambreak_obstacle_2d_table.md"), "w") as f:
         f.write(table + "\n\nFront differences in brackets: relative to Uni-Fine at 0.1 s and 0.2 s.\n")

@@ -11,11 +11,12 @@ cylinder (centre - D/2) reaches the still-water level; the impact speed is -v_z 
 tau = (t - t0) sqrt(g / D), compared with the experiment (cylinder_entry_rho1000_exp_sun2018fig.csv)
 and shown with the SPH and BEM curves of the same figure. The depth error is evaluated at
 the experimental points up to one diameter of penetration. Writes <prefix>.png and <prefix>.md
-(default prefix OUTDIR/water_entry). D (twice the body's radius), the still-water level (the
+(default prefix OUTDIR/water_entry), and the numbers to OUTDIR/<prefix's name>.json. D (twice the body's radius), the still-water level (the
 top of the initial water) and g are the run's (OUTDIR/resolved.yaml) unless --diameter and
 --water-level are given; the free fall reported is from the body's first row in series.h5.
 """
 import argparse
+import json
 import os
 import sys
 
@@ -97,11 +98,17 @@ def main():
                      else f"| {te:.3f} | {de:.3f} | (run ended) | |")
     # Against the BEM and SPH curves of the same figure, on the simulated samples from 0.25 D
     # (relative differences of small depths are noise of the digitised curves) to 1 D.
+    result = {"t0": float(t0), "v0": float(v0), "paper_t0": PAPER_T0, "paper_v0": PAPER_V0, "drop": float(drop),
+              "free_fall_v0": float(np.sqrt(2 * G * max(drop, 0.0))), "diameter": D,
+              "points": [{"tau": float(te), "exp": float(de), "sim": float(s) if np.isfinite(s) else None}
+                         for (te, de), s in zip(exp, sim_at)]}
     for which in ("BEM", "SPH"):
         c = curve(a.validation, which)
         sel = after & (depth <= 1.0) & (tau >= c[:, 0].min()) & (tau <= c[:, 0].max()) & (depth > 0.25)
         if sel.any():
             ref = np.interp(tau[sel], c[:, 0], c[:, 1])
+            result[which] = {"largest": float(np.max(np.abs(depth[sel] / ref - 1))),
+                             "mean": float(np.mean(depth[sel] / ref - 1)), "samples": int(sel.sum())}
             lines.append(f"\nagainst {which} from 0.25 to 1 diameter: largest difference "
                          f"{100 * np.max(np.abs(depth[sel] / ref - 1)):.1f}%, mean {100 * np.mean(depth[sel] / ref - 1):+.1f}% "
                          f"({sel.sum()} samples)")
@@ -112,6 +119,8 @@ def main():
     print(text)
     with open(prefix + ".md", "w") as fo:
         fo.write(text + "\n")
+    with open(os.path.join(a.outdir, os.path.basename(prefix) + ".json"), "w") as fo:  # for scripts/validate --report
+        json.dump(result, fo, indent=1)
     print(f"figure: {prefix}.png")
 
 
