@@ -170,6 +170,30 @@ class Case:
         self.error = ""
 
 
+CHECK_TARGETS = {  # the checks' tolerances (tests/CMakeLists.txt), for the report's list
+    "hydrostatic": "bottom pressure 2%, fastest particle 1% of √(gH)",
+    "hydrostatic_multires": "bottom pressure 2%, fastest particle 1% of √(gH), crossing 1 coarse spacing",
+    "check_probes_2d": "mean within 2% of ρg × depth",
+    "check_gauges_3d": "every sample within l0/2 = 5 mm",
+    "check_body_fall_2d": "1e-12 relative",
+    "check_body_fixed_2d": "3% of ρgV",
+    "check_body_neutral_2d": "0.5 l0 = 2.5 mm",
+    "momentum": "1e-12 M g",
+    "check_dambreak_2d_front": "5% against Koshizuka & Oka (1996)",
+    "check_dambreak_2d_energy": "0.5% up to 0.1 s",
+    "check_dambreak_2d_shape": "mean distance 5% of H at 0.1 and 0.2 s",
+    "periodic": "lines straight to 1e-6 spacings",
+}
+
+
+def check_target(name):
+    for key in (name, "hydrostatic_multires" if "multires" in name else "", "hydrostatic" if "hydrostatic" in name else "",
+                "momentum" if "momentum" in name else "", "periodic" if "periodic" in name else ""):
+        if key in CHECK_TARGETS:
+            return CHECK_TARGETS[key]
+    return "its own"
+
+
 class CtestCase(Case):
     name = "test suite, label validation"
     target = "each check's own"
@@ -179,16 +203,26 @@ class CtestCase(Case):
         res = run_ctest(r)
         self.seconds = time.time() - t
         self.res = res
+        self.said = {}  # check -> its numbers, one line
         bad = [n for n, v in res.items() if not v["ok"]]
         self.ok = not bad
         checks = [n for n in res if not n.startswith("run_")]
         self.result = (f"{len(res) - len(bad)} of {len(res)} tests pass ({len(checks)} checks)" +
                        (f"; FAIL: {', '.join(bad)}" if bad else ""))
-        for what in (self.hydrostatic, self.probes_gauges, self.bodies, self.momentum, self.dambreak_2d):
+        for what in (self.hydrostatic, self.probes_gauges, self.bodies, self.momentum, self.dambreak_2d, self.periodic):
             try:
                 what(r)
             except (ValueError, OSError, KeyError) as e:
                 self.error += f"{what.__name__}: {e}\n"
+        # One line per check: its result, its time with the runs it needs (each run counted once).
+        counted, self.sub = set(), []
+        tests = {t["name"]: t for t in ctest_tests(r.build)}
+        for n in checks:
+            need = [f for f in tests[n]["props"].get("FIXTURES_REQUIRED", []) if f not in counted]
+            counted.update(need)
+            sec = res[n]["seconds"] + sum(res[f]["seconds"] for f in need if f in res)
+            self.sub.append({"name": n, "ok": res[n]["ok"], "seconds": sec, "result": self.said.get(n, ""),
+                             "target": check_target(n)})
 
     def out(self, name):
         return self.res[name]["out"]
@@ -214,6 +248,10 @@ class CtestCase(Case):
                  ("multi-resolution, fine bottom, periodic", "check_hydrostatic_multires_2d_periodic", False),
                  ("3D, periodic", "check_hydrostatic_3d_periodic", False)]
         h = {n: self.hydro(n) for _, n, _ in names}
+        for n, v in h.items():
+            self.said[n] = docpage.page_minus(
+                f"bottom {pct(v['bottom'])}, fastest particle {speed(v['speed'])} m/s (limit {v['limit']:.4f})" +
+                (f", crossing {v['crossing']:+.2f} coarse spacings" if "crossing" in v else ""))
         rows = []
         for label, n, walled in names:
             v = h[n]
@@ -253,6 +291,7 @@ class CtestCase(Case):
             ref, err = find(rf"^{name}\s+\d+ samples; mean over t >= [0-9.]+: [-0-9.]+ Pa, rho g depth ([0-9.]+) Pa, "
                             r"error ([-+0-9.]+)%", text, "check_probes_2d")
             p[name] = (ref, err / 100)
+        self.said["check_probes_2d"] = f"mid {pct(p['mid'][1])}, bottom {pct(p['bottom'][1])}"
         self.tables["probes"] = table(["probe", "ρg × depth", "mean over 0.1–0.2 s", "target"],
                                       [[n, f"{p[n][0]:.1f} Pa", pct(p[n][1]), "2%"] for n in ("mid", "bottom")])
         self.rows["Pressure probes in the 2D tank | ρg × depth"] = {
@@ -263,6 +302,7 @@ class CtestCase(Case):
         if not ranges:
             raise ValueError("check_gauges_3d: no 'height A .. B m' in its output")
         lo, hi = min(float(a) for a, _ in ranges), max(float(b) for _, b in ranges)
+        self.said["check_gauges_3d"] = f"{lo:.4f}–{hi:.4f} m against 0.1 m"
         self.rows["Water-height gauges in the 3D tank | depth 0.1 m"] = {
             "today": f"{lo:.4f}–{hi:.4f} m", "status": self.status("check_gauges_3d")}
 
@@ -273,6 +313,9 @@ class CtestCase(Case):
         buoy = find(r"error ([-+0-9.]+)% \(limit", self.out("check_body_fixed_2d"), "check_body_fixed_2d") / 100
         drift = find(r"largest displacement over [0-9.]+ s: ([0-9.]+) m", self.out("check_body_neutral_2d"),
                      "check_body_neutral_2d")
+        self.said["check_body_fall_2d"] = f"{sci(rec)} against the recurrence, {sci(closed)} against the closed form"
+        self.said["check_body_fixed_2d"] = f"{pct(buoy)} of ρgV"
+        self.said["check_body_neutral_2d"] = f"moves {1000 * drift:.2f} mm"
         self.tables["bodies"] = table(["case", "today", "target"], [
             ["fixed, mean force 0.1–0.2 s (`body_force.method: surface`)", f"{pct(buoy)} of ρgV", "3%"],
             ["density 1000, released at rest, 0.5 s", f"moves {1000 * drift:.2f} mm", "0.5 l0 = 2.5 mm"],
@@ -287,6 +330,8 @@ class CtestCase(Case):
     def momentum(self, r):
         m = [find(r"= ([0-9.e+-]+) M g \(tolerance", self.out(f"check_momentum_cup_np_{n}"), "check_momentum")
              for n in (1, 2)]
+        for n, v in zip((1, 2), m):
+            self.said[f"check_momentum_cup_np_{n}"] = f"{sci(v)} M g"
         self.rows["Momentum of fluid + body + walls (`ppe.gradient: symmetric`, `body_force.method: reaction`) | "
                   "gravity and the reported forces"] = {
             "today": f"{sci(m[0])} M g (np 1), {sci(m[1])} (np 2)",
@@ -299,6 +344,7 @@ class CtestCase(Case):
         with open(os.path.join(run, "front.md")) as f:
             self.tables["dambreak_2d_front"] = docpage.page_minus(docpage.table_lines(f.read()))
         ko = front["ko96"]
+        self.said["check_dambreak_2d_front"] = f"largest error {100 * ko['max_abs']:.2f}%, RMS {100 * ko['rms']:.2f}%"
         self.rows["2D dam break, surge front | Koshizuka & Oka (1996) MPS result"] = {
             "today": f"largest error {100 * ko['max_abs']:.2f}%, RMS {100 * ko['rms']:.2f}%",
             "status": self.status("check_dambreak_2d_front")}
@@ -319,6 +365,7 @@ class CtestCase(Case):
                 shape[c[0]] = float(c[4].split("/")[0])
         if "0.1" not in shape or "0.2" not in shape:
             raise ValueError("check_dambreak_2d_shape: no rows for 0.1 and 0.2 s in its output")
+        self.said["check_dambreak_2d_shape"] = f"mean distance {shape['0.1']:.1f}% / {shape['0.2']:.1f}% of H"
         self.rows["2D dam break, outline at 0.1 / 0.2 s | Koshizuka & Oka (1996) profiles"] = {
             "today": f"mean distance {shape['0.1']:.1f}% / {shape['0.2']:.1f}% of H",
             "status": self.status("check_dambreak_2d_shape")}
@@ -326,6 +373,7 @@ class CtestCase(Case):
                  "check_dambreak_2d_energy")
         tol = find(r"\(tolerance ([0-9.]+)%\)", self.out("check_dambreak_2d_energy"), "check_dambreak_2d_energy")
         st = self.status("check_dambreak_2d_energy")
+        self.said["check_dambreak_2d_energy"] = docpage.page_minus(f"{e:+.2f}% (largest change up to 0.1 s)")
         if st == "pass" and abs(e) > 0.9 * tol:
             st = "pass, narrowly"
         self.rows["2D dam break, energy to 0.1 s | an inviscid collapse keeps its energy"] = {
@@ -340,6 +388,13 @@ class CtestCase(Case):
                      os.path.join(r.runs, "plot_fields.log"))
         if rc == 0:
             self.figures.append("dambreak_2d_pressure_t025.png")
+
+
+    def periodic(self, r):
+        for n in self.res:
+            if n.startswith("check_periodic"):
+                self.said[n] = f"spread of a line {find(r'spread of a line ([0-9.e+-]+) spacings', self.out(n), n, str)} " \
+                               "spacings"
 
 
 class ShapeCase(Case):
@@ -593,6 +648,9 @@ def report(r, cases, t, s, total, skip_long):
         figs = ", ".join(c.figures + [f"other/{n}" for n in c.other])
         L.append(f"| {c.name} | **{status}**: {c.result}{' ' + c.error.strip() if c.error else ''} | {c.target} | "
                  f"{c.seconds / 60:.1f} min | {tabs or '–'} | {figs or '–'} |")
+        for sub in getattr(c, "sub", []):
+            L.append(f"| — `{sub['name']}` | **{'PASS' if sub['ok'] else 'FAIL'}**: {sub['result']} | {sub['target']} | "
+                     f"{sub['seconds'] / 60:.1f} min | | |")
     L += ["", "Summary rows regenerated: %d; kept as they were (not rerun): %d" % (len(s.replaced), len(s.unknown))]
     L += [f"- not rerun: {k}" for k in s.unknown]
     L += [f"- **generated but not on the page**: {k}" for k in s.unused]
@@ -601,6 +659,24 @@ def report(r, cases, t, s, total, skip_long):
         L.append(f"Marked tables not regenerated (kept as they were): {', '.join(t.unknown)}")
     if t.unused:
         L.append(f"**Tables without a marker on the page**: {', '.join(t.unused)}")
+    L += ["", "What changed against docs/validation.md (old → new):"]
+    if not s.changed and not t.changed:
+        L.append("- nothing: every regenerated row and table equals the page's")
+    for k, (a, b) in s.changed.items():
+        L.append(f"- Summary, {k}: {a} → {b}")
+    for k, (a, b) in t.changed.items():
+        old, new = a.split("\n"), b.split("\n")
+        diff = [f"`{x}` → `{y}`" for x, y in zip(old, new) if x != y]
+        more = f"; {len(new) - len(old):+d} lines" if len(new) != len(old) else ""
+        L.append(f"- table {k}: {len(diff)} of {len(old)} lines differ{more}")
+        L += [f"  - {d}" for d in diff]
+    dated = [k for k, v in t.before.items() if re.search(r"earlier defaults|defaults of|20\d\d-\d\d-\d\d", v)]
+    stale = [k for k, (a, _) in s.changed.items() if re.search(r"earlier defaults|defaults of", a)]
+    if dated or stale:
+        L += ["", "The page dated these as made with earlier defaults; they are today's now, and the text that "
+              "says so needs a hand:"]
+        L += [f"- table {k}: \"{' '.join(t.before[k].split())[:160]}\"" for k in dated]
+        L += [f"- Summary, {k}" for k in stale]
     L += ["", "Not rerun (too long for the report):"] + [f"- {a}: {b}" for a, b in NOT_RERUN]
     L += ["", f"Compare: `diff {os.path.relpath(PAGE)} {os.path.join(r.out, 'validation.md')}`"]
     text = "\n".join(L) + "\n"

@@ -48,6 +48,8 @@ class Result:
     replaced: list = field(default_factory=list)   # names (or row keys) put in
     unknown: list = field(default_factory=list)    # markers (or rows) of the page without a new version
     unused: list = field(default_factory=list)     # new versions without a marker (or row) in the page
+    changed: dict = field(default_factory=dict)    # name (or row key) -> (old text, new text), where they differ
+    before: dict = field(default_factory=dict)     # name -> the page's lines just above the block (its paragraph)
 
 
 def blocks(text):
@@ -89,6 +91,15 @@ def replace_tables(text, tables):
             res.unknown.insert(0, b.name)
             continue
         new = tables[b.name].rstrip("\n").split("\n")
+        if lines[b.start + 1:b.end] != new:
+            res.changed[b.name] = ("\n".join(lines[b.start + 1:b.end]), "\n".join(new))
+        e = b.start
+        while e > 0 and not lines[e - 1].strip():
+            e -= 1
+        k = e
+        while k > 0 and lines[k - 1].strip():
+            k -= 1
+        res.before[b.name] = "\n".join(lines[k:e])
         lines[b.start + 1:b.end] = new
         res.replaced.insert(0, b.name)
     names = {b.name for b in marked}
@@ -153,6 +164,8 @@ def replace_rows(text, name, rows):
             k = header.index(h)
             while len(c) <= k:
                 c.append("")
+            if c[k] != value:
+                res.changed[f"{key}: {h}"] = (c[k], value)
             c[k] = value
         lines[i] = "| " + " | ".join(c) + " |"
         res.replaced.append(key)

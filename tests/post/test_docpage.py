@@ -38,6 +38,8 @@ class TestTables(unittest.TestCase):
     def test_marked_block_replaced_rest_untouched(self):
         r = docpage.replace_tables(PAGE, {"one": "| x | y |\n|---|---|\n| 3 | 4 |\n| 5 | 6 |\n"})
         self.assertEqual(r.replaced, ["one"])
+        self.assertEqual(list(r.changed), ["one"])
+        self.assertEqual(r.before["one"], "## One")
         self.assertIn("<!-- table: one -->\n| x | y |\n|---|---|\n| 3 | 4 |\n| 5 | 6 |\n<!-- end table -->", r.text)
         self.assertNotIn("| 1 | 2 |", r.text)
         # Every line outside the block is as it was.
@@ -78,6 +80,9 @@ class TestSummary(unittest.TestCase):
         self.assertEqual(r.replaced, ["Tank | rho g H", "Front | `a|b` data"])
         self.assertEqual(r.unknown, ["Long run | experiment"])
         self.assertEqual(r.unused, ["Gone | nothing"])
+        self.assertEqual(r.changed, {"Tank | rho g H: today": ("-0.1%", "-0.2%"),
+                                     "Front | `a|b` data: today": ("3%", "6%"),
+                                     "Front | `a|b` data: status": ("pass", "**fail**")})
         self.assertIn("| Tank | rho g H | -0.2% | 2% | pass |", r.text)
         self.assertIn("| Front | `a|b` data | 6% | 5% | **fail** |", r.text)
         self.assertIn("| Long run | experiment | 9% | 5% | **fail** |", r.text)
@@ -88,6 +93,11 @@ class TestSummary(unittest.TestCase):
     def test_unchanged_values_leave_the_page_as_it_is(self):
         r = docpage.replace_rows(PAGE, "main", {"Tank | rho g H": {"today": "-0.1%", "status": "pass"}})
         self.assertEqual(r.text, PAGE)
+        self.assertEqual(r.changed, {})
+        t = docpage.replace_tables(PAGE, {"mystery": "| old |\n|---|"})
+        self.assertEqual(t.text, PAGE)
+        self.assertEqual(t.changed, {})
+        self.assertEqual(t.before["mystery"], "Text between.")
 
     def test_unknown_column_and_block(self):
         with self.assertRaises(docpage.MarkerError):
