@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """The validation page as a product of the code: `scripts/validate --report DIR`.
 
-usage: validation_report.py --report DIR [--np N] [--validation DATA] [--skip-long]
+usage: validation_report.py --report DIR [--np N] [--validation DATA] [--skip-long] [--cases A,B]
 
 Reruns the validation cases that fit in about an hour on 2 cores, in DIR/runs/:
 - the checks of the test suite's `validation` label (hydrostatic tanks, probes, gauges,
@@ -21,8 +21,12 @@ are marked), DIR/other/ (figures and tables of runs the page has no place for) a
 DIR/report.md, the list printed at the end: each case's result against its target, wall time,
 and what was written; what was not rerun.
 
---np N: ranks of the longer runs (default: those of the commands on the page, 1 for the
-obstacle and water-entry cases, 2 for the rest). The test suite's runs keep their own.
+--np N: ranks of the longer runs (default: those of the page's numbers, 1 for the outline,
+obstacle and water-entry cases, 2 for the 3D dam break). The test suite's runs keep their own.
+Fields are bitwise reproducible on the same rank count only: with another N the numbers differ
+at round-off, and more where the flow is sensitive; the report says so. The cost of Multi in the
+2D obstacle case is a ratio of 1-rank CPU times and goes into the Summary from a 1-rank run only.
+--cases A,B: only these (ctest, shape, obstacle_2d, water_entry, dambreak_3d, obstacle_3d).
 The four-run ensemble of cases/dambreak_3d/multi.yaml, multi_front.yaml and the paper-
 resolution water entry take 0.4 to several hours each and are not rerun.
 """
@@ -155,6 +159,7 @@ def find(pattern, text, what, conv=float):
 class Case:
     """One validation case of the report: runs, its results, tables, figures and summary rows."""
     name = ""
+    key = ""
     long = False
     target = ""
 
@@ -168,6 +173,8 @@ class Case:
         self.other = []       # files in DIR/other
         self.rows = {}        # summary row key -> {"today": ..., "status": ...}
         self.error = ""
+        self.ranks = None     # (ranks used, ranks of the page's numbers) of a long case
+        self.notes = []       # findings for the report
 
 
 CHECK_TARGETS = {  # the checks' tolerances (tests/CMakeLists.txt), for the report's list
@@ -195,6 +202,7 @@ def check_target(name):
 
 
 class CtestCase(Case):
+    key = "ctest"
     name = "test suite, label validation"
     target = "each check's own"
 
@@ -398,6 +406,7 @@ class CtestCase(Case):
 
 
 class ShapeCase(Case):
+    key = "shape"
     name = "2D dam break, outline at 0.1-0.4 s (cases/dambreak_2d.yaml to 0.4 s)"
     long = True
     target = "mean distance 5% of H (the test's, at 0.1 and 0.2 s)"
@@ -405,6 +414,7 @@ class ShapeCase(Case):
     def run(self, r):
         out = os.path.join(r.runs, "dambreak_2d_shape")
         np_ = r.np_for(1)
+        self.ranks = (np_, 1)
         rc, self.seconds = r.sh(["bash", "-c", 'source scripts/common.sh; ensure_deps; ensure_build; mpi_env; '
                                  f'mrmps_validation_run {np_} cases/dambreak_2d.yaml "$0" output.interval=0.05', out],
                                 out + ".validate.log")
@@ -427,6 +437,7 @@ class ShapeCase(Case):
 
 
 class Obstacle2DCase(Case):
+    key = "obstacle_2d"
     name = "2D dam break with obstacle (scripts/validate_obstacle_2d)"
     long = True
     target = "Multi's CPU ≤ 25% of Uni-Fine's; Multi's front within 2% of Uni-Fine"
@@ -434,6 +445,7 @@ class Obstacle2DCase(Case):
     def run(self, r):
         out = os.path.join(r.runs, "obstacle_2d")
         np_ = r.np_for(1)
+        self.ranks = (np_, 1)
         figs = os.path.join(r.out, "figures")
         rc, self.seconds = r.sh([os.path.join(ROOT, "scripts", "validate_obstacle_2d"), "--np", str(np_),
                                  "--out", out, "--docs", figs], out + ".validate.log")
@@ -471,8 +483,13 @@ class Obstacle2DCase(Case):
         h = d["front_vs_uni_fine"]
         rm, rc_ = h["multi"]["rms"], h["uni_coarse"]["rms"]
         m1, m2, c1, c2 = (100 * rel(multi, 0.1), 100 * rel(multi, 0.2), 100 * rel(coarse, 0.1), 100 * rel(coarse, 0.2))
-        self.rows["2D dam break with obstacle: cost of Multi | CPU time of Uni-Fine"] = {
-            "today": f"{100 * cost:.0f}%", "status": "pass" if cost <= 0.25 else "**fail**"}
+        if np_ == 1:  # the target is a ratio of 1-rank CPU times: at 2 ranks they hold the time spent waiting in MPI
+            self.rows["2D dam break with obstacle: cost of Multi | CPU time of Uni-Fine"] = {
+                "today": f"{100 * cost:.0f}%", "status": "pass" if cost <= 0.25 else "**fail**"}
+        else:
+            self.notes.append(f"the cost of Multi ({100 * cost:.0f}% of Uni-Fine's CPU time at {np_} ranks) is not put in "
+                              "the Summary: its target is on 1-rank CPU times, and at 2 ranks on a shared machine the CPU "
+                              "time holds the waiting in MPI")
         within = max(abs(m1), abs(m2), rm) <= 2.0
         closer = {"at 0.1 s": abs(m1) <= 0.5 * abs(c1), "at 0.2 s": abs(m2) <= 0.5 * abs(c2), "over the run": rm <= 0.5 * rc_}
         good = [k for k, v in closer.items() if v]
@@ -489,13 +506,14 @@ class Obstacle2DCase(Case):
             "today": docpage.page_minus(f"{m1:+.1f}% / {m2:+.1f}%; RMS {rm:.1f}% over the run (Uni-Coarse: "
                                         f"{c1:+.1f}% / {c2:+.1f}%, RMS {rc_:.1f}%)"),
             "status": st}
-        self.ok = cost <= 0.25 and within
+        self.ok = (cost <= 0.25 or np_ != 1) and within
         self.result = docpage.page_minus(f"CPU of Multi {100 * cost:.0f}% of Uni-Fine; front {m1:+.1f}% / {m2:+.1f}%, "
                                          f"RMS {rm:.1f}% (Uni-Coarse {c1:+.1f}% / {c2:+.1f}%, RMS {rc_:.1f}%); "
                                          f"{np_} rank(s)")
 
 
 class WaterEntryCase(Case):
+    key = "water_entry"
     name = "3D water entry, coarse (scripts/validate_water_entry coarse.yaml)"
     long = True
     target = "depth to 1 D within 10% of SPH and BEM; impact as the free fall"
@@ -503,6 +521,7 @@ class WaterEntryCase(Case):
     def run(self, r):
         out = os.path.join(r.runs, "water_entry_coarse")
         np_ = r.np_for(1)
+        self.ranks = (np_, 1)
         rc, self.seconds = r.sh([os.path.join(ROOT, "scripts", "validate_water_entry"),
                                  os.path.join(ROOT, "cases", "water_entry_3d", "coarse.yaml"), "--np", str(np_),
                                  "--out", out, "--validation", r.vdir], out + ".validate.log")
@@ -531,6 +550,7 @@ class WaterEntryCase(Case):
 
 
 class Dambreak3DCase(Case):
+    key = "dambreak_3d"
     name = "3D dam break, coarse (scripts/validate_dambreak_3d coarse.yaml)"
     long = True
     target = "P1 and P2 10 ms peaks within 20% (the target of multi.yaml; the page has no row for coarse.yaml)"
@@ -538,6 +558,7 @@ class Dambreak3DCase(Case):
     def run(self, r):
         out = os.path.join(r.runs, "dambreak_3d_coarse")
         np_ = r.np_for(2)
+        self.ranks = (np_, 2)
         rc, self.seconds = r.sh([os.path.join(ROOT, "scripts", "validate_dambreak_3d"),
                                  os.path.join(ROOT, "cases", "dambreak_3d", "coarse.yaml"), "--np", str(np_),
                                  "--out", out, "--validation", r.vdir], out + ".validate.log")
@@ -565,6 +586,7 @@ class Dambreak3DCase(Case):
 
 
 class Obstacle3DCase(Case):
+    key = "obstacle_3d"
     name = "3D dam break with a box, coarse (scripts/validate_dambreak_obstacle_3d coarse.yaml)"
     long = True
     target = "none set"
@@ -572,6 +594,7 @@ class Obstacle3DCase(Case):
     def run(self, r):
         out = os.path.join(r.runs, "dambreak_obstacle_3d_coarse")
         np_ = r.np_for(1)
+        self.ranks = (np_, 1)
         figs = os.path.join(r.out, "figures")
         rc, self.seconds = r.sh([os.path.join(ROOT, "scripts", "validate_dambreak_obstacle_3d"),
                                  os.path.join(ROOT, "cases", "dambreak_obstacle_3d", "coarse.yaml"), "--np", str(np_),
@@ -643,7 +666,7 @@ def report(r, cases, t, s, total, skip_long):
     for c in cases:
         status = {True: "PASS", False: "FAIL", None: "no target"}[c.ok] if not c.error else "ERROR"
         if getattr(c, "skipped", False):
-            status = "skipped (--skip-long)"
+            status = "not run (--skip-long or --cases)"
         tabs = ", ".join(list(c.tables) + [f"{n} (not on the page)" for n in c.extra_tables])
         figs = ", ".join(c.figures + [f"other/{n}" for n in c.other])
         L.append(f"| {c.name} | **{status}**: {c.result}{' ' + c.error.strip() if c.error else ''} | {c.target} | "
@@ -659,6 +682,12 @@ def report(r, cases, t, s, total, skip_long):
         L.append(f"Marked tables not regenerated (kept as they were): {', '.join(t.unknown)}")
     if t.unused:
         L.append(f"**Tables without a marker on the page**: {', '.join(t.unused)}")
+    notes = [f"{c.name}: {n}" for c in cases for n in c.notes]
+    notes += [f"{c.name}: run at {c.ranks[0]} rank(s), the page's numbers are from {c.ranks[1]}; fields are bitwise "
+              "reproducible only on the same rank count, so its numbers differ at round-off and more where the flow is "
+              "sensitive (a jet tip, an impact peak)" for c in cases if c.ranks and c.ranks[0] != c.ranks[1]]
+    if notes:
+        L += ["", "Notes:"] + [f"- {n}" for n in notes]
     L += ["", "What changed against docs/validation.md (old → new):"]
     if not s.changed and not t.changed:
         L.append("- nothing: every regenerated row and table equals the page's")
@@ -691,12 +720,16 @@ def main():
     ap.add_argument("--np", type=int, help="ranks of the longer runs (default: the page's)")
     validation.add_option(ap)
     ap.add_argument("--skip-long", action="store_true", help="the test suite's checks only")
+    ap.add_argument("--cases", help="comma-separated subset of: " + ", ".join(C.key for C in CASES))
     a = ap.parse_args()
+    only = set(a.cases.split(",")) if a.cases else None
+    if only and only - {C.key for C in CASES}:
+        ap.error("unknown --cases: " + ", ".join(sorted(only - {C.key for C in CASES})))
     r = Runner(os.path.abspath(a.report), a.np, os.path.abspath(a.validation))
     t0 = time.time()
     cases = [C() for C in CASES]
     for c in cases:
-        if c.long and a.skip_long:
+        if (c.long and a.skip_long) or (only and c.key not in only):
             c.skipped = True
             continue
         print(f"== {c.name}", flush=True)
