@@ -532,8 +532,8 @@ class WaterEntryCase(Case):
             d = json.load(f)
         shutil.copyfile(os.path.join(out, "water_entry.png"), os.path.join(r.out, "figures", "water_entry_coarse.png"))
         self.figures.append("water_entry_coarse.png")
-        rows = [[f"{p['tau']:.3f}", f"{p['exp']:.3f}", f"{p['sim']:.3f}" if p["sim"] is not None else "(run ended)",
-                 f"{100 * (p['sim'] / p['exp'] - 1):+.1f}%" if p["sim"] is not None else ""] for p in d["points"]]
+        rows = [[f"{p['tau']:.3f}", f"{p['exp']:.3f}", f"{p['sim']:.3f}", f"{100 * (p['sim'] / p['exp'] - 1):+.1f}%"]
+                for p in d["points"] if p["sim"] is not None]  # the points the run reached
         self.tables["water_entry_coarse"] = table(["τ = (t − t0) √(g/D)", "Greenhow & Lin depth / D", "mrmps", "error"],
                                                   rows)
         matches = abs(d["t0"] - d["paper_t0"]) <= 0.002 and abs(d["v0"] / d["paper_v0"] - 1) <= 0.01
@@ -707,7 +707,7 @@ def report(r, cases, t, s, total, skip_long):
         L += [f"- table {k}: \"{' '.join(t.before[k].split())[:160]}\"" for k in dated]
         L += [f"- Summary, {k}" for k in stale]
     L += ["", "Not rerun (too long for the report):"] + [f"- {a}: {b}" for a, b in NOT_RERUN]
-    L += ["", f"Compare: `diff {os.path.relpath(PAGE)} {os.path.join(r.out, 'validation.md')}`"]
+    L += ["", f"Compare (in {ROOT}): `diff docs/validation.md {os.path.join(r.out, 'validation.md')}`"]
     text = "\n".join(L) + "\n"
     with open(os.path.join(r.out, "report.md"), "w") as f:
         f.write(text)
