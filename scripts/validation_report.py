@@ -93,6 +93,14 @@ class Runner:
             rc = subprocess.call(cmd, stdout=f, stderr=subprocess.STDOUT, cwd=cwd, env=env)
         return rc, time.time() - t
 
+    def fresh(self, path):
+        """Remove what an earlier report left at path (a run directory and its logs)."""
+        if os.path.isdir(path):
+            shutil.rmtree(path)
+        for f in glob.glob(path + ".*log"):
+            os.remove(f)
+        return path
+
     def np_for(self, documented):
         return self.np_long if self.np_long else documented
 
@@ -124,6 +132,8 @@ def run_ctest(r):
         if failed:
             res[t["name"]] = {"ok": False, "seconds": 0.0, "rc": None, "out": f"not run: {', '.join(failed)} failed"}
             continue
+        if p.get("FIXTURES_SETUP"):
+            r.fresh(os.path.join(here, t["name"]))
         cmd = [a.replace(old, here) for a in t["command"]]
         for i in range(1, len(cmd)):  # the experimental data of --validation DATA
             if cmd[i - 1] == "--validation":
@@ -412,7 +422,7 @@ class ShapeCase(Case):
     target = "mean distance 5% of H (the test's, at 0.1 and 0.2 s)"
 
     def run(self, r):
-        out = os.path.join(r.runs, "dambreak_2d_shape")
+        out = r.fresh(os.path.join(r.runs, "dambreak_2d_shape"))
         np_ = r.np_for(1)
         self.ranks = (np_, 1)
         rc, self.seconds = r.sh(["bash", "-c", 'source scripts/common.sh; ensure_deps; ensure_build; mpi_env; '
@@ -443,7 +453,7 @@ class Obstacle2DCase(Case):
     target = "Multi's CPU ≤ 25% of Uni-Fine's; Multi's front within 2% of Uni-Fine"
 
     def run(self, r):
-        out = os.path.join(r.runs, "obstacle_2d")
+        out = r.fresh(os.path.join(r.runs, "obstacle_2d"))
         np_ = r.np_for(1)
         self.ranks = (np_, 1)
         figs = os.path.join(r.out, "figures")
@@ -519,7 +529,7 @@ class WaterEntryCase(Case):
     target = "depth to 1 D within 10% of SPH and BEM; impact as the free fall"
 
     def run(self, r):
-        out = os.path.join(r.runs, "water_entry_coarse")
+        out = r.fresh(os.path.join(r.runs, "water_entry_coarse"))
         np_ = r.np_for(1)
         self.ranks = (np_, 1)
         rc, self.seconds = r.sh([os.path.join(ROOT, "scripts", "validate_water_entry"),
@@ -556,7 +566,7 @@ class Dambreak3DCase(Case):
     target = "P1 and P2 10 ms peaks within 20% (the target of multi.yaml; the page has no row for coarse.yaml)"
 
     def run(self, r):
-        out = os.path.join(r.runs, "dambreak_3d_coarse")
+        out = r.fresh(os.path.join(r.runs, "dambreak_3d_coarse"))
         np_ = r.np_for(2)
         self.ranks = (np_, 2)
         rc, self.seconds = r.sh([os.path.join(ROOT, "scripts", "validate_dambreak_3d"),
@@ -592,7 +602,7 @@ class Obstacle3DCase(Case):
     target = "none set"
 
     def run(self, r):
-        out = os.path.join(r.runs, "dambreak_obstacle_3d_coarse")
+        out = r.fresh(os.path.join(r.runs, "dambreak_obstacle_3d_coarse"))
         np_ = r.np_for(1)
         self.ranks = (np_, 1)
         figs = os.path.join(r.out, "figures")
