@@ -638,12 +638,20 @@ class Obstacle3DCase(Case):
 
 CASES = [CtestCase, ShapeCase, Obstacle2DCase, WaterEntryCase, Dambreak3DCase, Obstacle3DCase]
 
-NOT_RERUN = [
-    ("3D dam break, cases/dambreak_3d/multi.yaml, four runs (scripts/ensemble_dambreak_3d)",
-     "about 1 hour on 2 cores alone (13-15 min wall a run): with the cases above it does not fit in an hour"),
-    ("3D dam break, multi_front.yaml, one run", "about 38 min wall on 2 ranks (4,495 core-s)"),
-    ("3D water entry, paper resolution (multi.yaml)", "about 24 min wall on 2 ranks (1,948 core-s)"),
-    ("3D dam break: the zone, walled/periodic and switch studies", "one-off measurements, several runs of 10-40 min"),
+NOT_RERUN = [  # (what on the page, why not)
+    ("3D dam break, `multi.yaml`, four runs: the Summary's P1, P2 and energy rows, the tables of \"P1 and P2 over an "
+     "ensemble\" and \"Energy\", figure dambreak_3d_multi_ensemble_pressure.png, dambreak_3d_multi_snapshots.png",
+     "about 1 hour on 2 cores by itself (13-15 min wall a run, 2 ranks): with the cases above it does not fit"),
+    ("3D dam break, `multi_front.yaml`: its Summary row and table, figure dambreak_3d_multi_front_pressure.png",
+     "one run takes about 38 min wall on 2 ranks (4,495 core-s)"),
+    ("3D dam break, \"P2 and the zones\", \"The first impact at P1\", \"Periodic sides\": their tables and figures",
+     "studies of settings and zones, 9 runs of 2 to 35 min each, most with earlier defaults"),
+    ("3D water entry, paper resolution (`multi.yaml`): its Summary row and table, figure water_entry_multi.png",
+     "about 24 min wall on 2 ranks (1,948 core-s)"),
+    ("3D dam break with a box, `multi.yaml`", "never run to the end: projected 1.5-2 h on 2 ranks"),
+    ("\"What each default does in the tanks\", the calm-tank keys, \"Force on a body\", \"Evidence for the other "
+     "departures\", the options of the 2D outline", "measurements with other settings than today's defaults"),
+    ("\"Unit and parallel checks\"", "the `unit` and `mpi` labels of the test suite (`scripts/test`), not `validation`"),
 ]
 
 
@@ -716,7 +724,7 @@ def report(r, cases, t, s, total, skip_long):
               "says so needs a hand:"]
         L += [f"- table {k}: \"{' '.join(t.before[k].split())[:160]}\"" for k in dated]
         L += [f"- Summary, {k}" for k in stale]
-    L += ["", "Not rerun (too long for the report):"] + [f"- {a}: {b}" for a, b in NOT_RERUN]
+    L += ["", "Not rerun by the report (their tables and text stay as the page has them):"] + [f"- {a}: {b}" for a, b in NOT_RERUN]
     L += ["", f"Compare (in {ROOT}): `diff docs/validation.md {os.path.join(r.out, 'validation.md')}`"]
     text = "\n".join(L) + "\n"
     with open(os.path.join(r.out, "report.md"), "w") as f:
