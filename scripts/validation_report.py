@@ -239,7 +239,9 @@ class CtestCase(Case):
             need = [f for f in tests[n]["props"].get("FIXTURES_REQUIRED", []) if f not in counted]
             counted.update(need)
             sec = res[n]["seconds"] + sum(res[f]["seconds"] for f in need if f in res)
-            self.sub.append({"name": n, "ok": res[n]["ok"], "seconds": sec, "result": self.said.get(n, ""),
+            last = [l.strip() for l in res[n]["out"].split("\n") if l.strip()][-1:] or [""]
+            said = self.said.get(n) if res[n]["ok"] else f"{self.said.get(n, '')} ({last[0][:200]})"
+            self.sub.append({"name": n, "ok": res[n]["ok"], "seconds": sec, "result": said,
                              "target": check_target(n)})
 
     def out(self, name):
