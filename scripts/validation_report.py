@@ -101,6 +101,17 @@ class Runner:
             os.remove(f)
         return path
 
+    def failure(self, out, rc):
+        """What a failed validation script says: the solver's error line and its step and time."""
+        said = []
+        for log in (out + ".log", out + ".validate.log"):
+            if os.path.exists(log):
+                with open(log, errors="replace") as f:
+                    text = f.read()
+                said += re.findall(r"^error: .*$", text, re.M)[:1]
+                said += re.findall(r"^steps \d+, simulated [0-9.]+ s.*$", text, re.M)[-1:]
+        return f"the run failed (exit {rc}): " + ("; ".join(said) or f"see {out}.validate.log")
+
     def np_for(self, documented):
         return self.np_long if self.np_long else documented
 
@@ -431,7 +442,7 @@ class ShapeCase(Case):
                                  f'mrmps_validation_run {np_} cases/dambreak_2d.yaml "$0" output.interval=0.05', out],
                                 out + ".validate.log")
         if rc != 0:
-            self.ok, self.result = False, f"the run failed (exit {rc}): {out}.validate.log"
+            self.ok, self.result = False, r.failure(out, rc)
             return
         fig = os.path.join(r.out, "figures", "dambreak_2d_shape.png")
         md = os.path.join(out, "dambreak_2d_shape.md")
@@ -462,7 +473,7 @@ class Obstacle2DCase(Case):
         rc, self.seconds = r.sh([os.path.join(ROOT, "scripts", "validate_obstacle_2d"), "--np", str(np_),
                                  "--out", out, "--docs", figs], out + ".validate.log")
         if rc != 0:
-            self.ok, self.result = False, f"failed (exit {rc}): {out}.validate.log"
+            self.ok, self.result = False, r.failure(out, rc)
             return
         with open(os.path.join(out, "obstacle_2d.json")) as f:
             d = json.load(f)
@@ -538,7 +549,7 @@ class WaterEntryCase(Case):
                                  os.path.join(ROOT, "cases", "water_entry_3d", "coarse.yaml"), "--np", str(np_),
                                  "--out", out, "--validation", r.vdir], out + ".validate.log")
         if rc != 0:
-            self.ok, self.result = False, f"failed (exit {rc}): {out}.validate.log"
+            self.ok, self.result = False, r.failure(out, rc)
             return
         with open(os.path.join(out, "water_entry.json")) as f:
             d = json.load(f)
@@ -575,7 +586,7 @@ class Dambreak3DCase(Case):
                                  os.path.join(ROOT, "cases", "dambreak_3d", "coarse.yaml"), "--np", str(np_),
                                  "--out", out, "--validation", r.vdir], out + ".validate.log")
         if rc != 0:
-            self.ok, self.result = False, f"failed (exit {rc}): {out}.validate.log"
+            self.ok, self.result = False, r.failure(out, rc)
             return
         with open(os.path.join(out, "dambreak_3d.md")) as f:
             text = f.read()
@@ -612,7 +623,7 @@ class Obstacle3DCase(Case):
                                  os.path.join(ROOT, "cases", "dambreak_obstacle_3d", "coarse.yaml"), "--np", str(np_),
                                  "--out", out, "--validation", r.vdir, "--figures", figs], out + ".validate.log")
         if rc != 0:
-            self.ok, self.result = False, f"failed (exit {rc}): {out}.validate.log"
+            self.ok, self.result = False, r.failure(out, rc)
             return
         md = os.path.join(figs, "dambreak_obstacle_3d_coarse.md")
         with open(md) as f:
