@@ -730,12 +730,15 @@ def report(r, cases, t, s, total, skip_long):
         more = f"; {len(new) - len(old):+d} lines" if len(new) != len(old) else ""
         L.append(f"- table {k}: {len(diff)} of {len(old)} lines differ{more}")
         L += [f"  - {d}" for d in diff]
-    dated = [k for k, v in t.before.items() if re.search(r"earlier defaults|defaults of|20\d\d-\d\d-\d\d", v)]
+    dating = r"earlier defaults|defaults of|dates from|20\d\d-\d\d-\d\d"
+    said = {k: [x for x in re.split(r"(?<=[.:])\s+", " ".join(v.split())) if re.search(dating, x)]
+            for k, v in t.before.items()}
+    dated = [k for k in t.replaced if said.get(k)]
     stale = [k for k, (a, _) in s.changed.items() if re.search(r"earlier defaults|defaults of", a)]
     if dated or stale:
         L += ["", "The page dated these as made with earlier defaults; they are today's now, and the text that "
               "says so needs a hand:"]
-        L += [f"- table {k}: \"{' '.join(t.before[k].split())[:160]}\"" for k in dated]
+        L += [f"- table {k}: \"{said[k][0][:240]}\"" for k in dated]
         L += [f"- Summary, {k}" for k in stale]
     L += ["", "Not rerun by the report (their tables and text stay as the page has them):"] + [f"- {a}: {b}" for a, b in NOT_RERUN]
     L += ["", f"Compare (in {ROOT}): `diff docs/validation.md {os.path.join(r.out, 'validation.md')}`"]

@@ -49,7 +49,7 @@ class Result:
     unknown: list = field(default_factory=list)    # markers (or rows) of the page without a new version
     unused: list = field(default_factory=list)     # new versions without a marker (or row) in the page
     changed: dict = field(default_factory=dict)    # name (or row key) -> (old text, new text), where they differ
-    before: dict = field(default_factory=dict)     # name -> the page's lines just above the block (its paragraph)
+    before: dict = field(default_factory=dict)     # name -> the page's text from the block's heading to it
 
 
 def blocks(text):
@@ -93,13 +93,10 @@ def replace_tables(text, tables):
         new = tables[b.name].rstrip("\n").split("\n")
         if lines[b.start + 1:b.end] != new:
             res.changed[b.name] = ("\n".join(lines[b.start + 1:b.end]), "\n".join(new))
-        e = b.start
-        while e > 0 and not lines[e - 1].strip():
-            e -= 1
-        k = e
-        while k > 0 and lines[k - 1].strip():
+        k = b.start  # the block's section: from its heading
+        while k > 0 and not lines[k - 1].startswith("#"):
             k -= 1
-        res.before[b.name] = "\n".join(lines[k:e])
+        res.before[b.name] = "\n".join(lines[max(k - 1, 0):b.start]).strip()
         lines[b.start + 1:b.end] = new
         res.replaced.insert(0, b.name)
     names = {b.name for b in marked}

@@ -97,7 +97,8 @@ class TestSummary(unittest.TestCase):
         t = docpage.replace_tables(PAGE, {"mystery": "| old |\n|---|"})
         self.assertEqual(t.text, PAGE)
         self.assertEqual(t.changed, {})
-        self.assertEqual(t.before["mystery"], "Text between.")
+        self.assertEqual(t.before["mystery"].split("\n")[0], "## One")
+        self.assertIn("Text between.", t.before["mystery"])
 
     def test_unknown_column_and_block(self):
         with self.assertRaises(docpage.MarkerError):
