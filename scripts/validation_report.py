@@ -2,6 +2,7 @@
 """The validation page as a product of the code: `scripts/validate --report DIR`.
 
 usage: validation_report.py --report DIR [--np N] [--validation DATA] [--skip-long] [--cases A,B]
+                            [--analyse-only]
 
 Reruns the validation cases that fit in about an hour on 2 cores, in DIR/runs/:
 - the checks of the test suite's `validation` label (hydrostatic tanks, probes, gauges,
@@ -27,6 +28,8 @@ Fields are bitwise reproducible on the same rank count only: with another N the 
 at round-off, and more where the flow is sensitive; the report says so. The cost of Multi in the
 2D obstacle case is a ratio of 1-rank CPU times and goes into the Summary from a 1-rank run only.
 --cases A,B: only these (ctest, shape, obstacle_2d, water_entry, dambreak_3d, obstacle_3d).
+--analyse-only: no solver runs; the checks and analyses of the runs an earlier report left in
+DIR/runs, and the page again (after an edit of docs/validation.md's prose, say).
 The four-run ensemble of cases/dambreak_3d/multi.yaml, multi_front.yaml and the paper-
 resolution water entry take 0.4 to several hours each and are not rerun.
 """
@@ -79,8 +82,8 @@ def table(header, rows):
 # ---------------------------------------------------------------- running
 
 class Runner:
-    def __init__(self, out, np_long, vdir):
-        self.out, self.np_long, self.vdir = out, np_long, vdir
+    def __init__(self, out, np_long, vdir, analyse_only=False):
+        self.out, self.np_long, self.vdir, self.analyse_only = out, np_long, vdir, analyse_only
         self.runs = os.path.join(out, "runs")
         self.build = os.path.realpath(os.environ.get("MRMPS_BUILD", os.path.join(ROOT, "build")))
         for d in ("runs", "figures", "tables", "other"):
@@ -95,22 +98,41 @@ class Runner:
 
     def fresh(self, path):
         """Remove what an earlier report left at path (a run directory and its logs)."""
+        if self.analyse_only:
+            return path
         if os.path.isdir(path):
             shutil.rmtree(path)
         for f in glob.glob(path + ".*log"):
             os.remove(f)
         return path
 
+    def validate(self, cmd, log, outs):
+        """A validation script (or solver run) whose run directories are outs; with --analyse-only
+        its analysis alone (validate_* --analyse-only; nothing for a bare run), when every run
+        finished. (exit code, seconds)."""
+        if not self.analyse_only:
+            return self.sh(cmd, log)
+        for o in outs:
+            try:
+                with open(os.path.join(o, "status")) as f:
+                    if f.read().strip() != "finished":
+                        return 3, 0.0
+            except OSError:
+                return 2, 0.0
+        if not os.path.basename(cmd[0]).startswith("validate_"):
+            return 0, 0.0
+        return self.sh(cmd + ["--analyse-only"], log + ".analyse")
+
     def failure(self, out, rc):
         """What a failed validation script says: the solver's error line and its step and time."""
         said = []
-        for log in (out + ".log", out + ".validate.log"):
+        for log in [out + ".log", out + ".validate.log"] + sorted(glob.glob(os.path.join(out, "*.log"))):
             if os.path.exists(log):
                 with open(log, errors="replace") as f:
                     text = f.read()
                 said += re.findall(r"^error: .*$", text, re.M)[:1]
                 said += re.findall(r"^steps \d+, simulated [0-9.]+ s.*$", text, re.M)[-1:]
-        return f"the run failed (exit {rc}): " + ("; ".join(said) or f"see {out}.validate.log")
+        return f"the run failed (exit {rc}): " + ("; ".join(said[:2]) or f"see {out}.validate.log")
 
     def np_for(self, documented):
         return self.np_long if self.np_long else documented
@@ -145,6 +167,15 @@ def run_ctest(r):
             continue
         if p.get("FIXTURES_SETUP"):
             r.fresh(os.path.join(here, t["name"]))
+            if r.analyse_only:  # the run of an earlier report: its status file
+                try:
+                    with open(os.path.join(here, t["name"], "status")) as f:
+                        ok = f.read().strip() == "finished"
+                except OSError:
+                    ok = False
+                res[t["name"]] = {"ok": ok, "seconds": 0.0, "rc": 0 if ok else 1,
+                                  "out": "(the run of an earlier report)" if ok else "no finished run of an earlier report"}
+                continue
         cmd = [a.replace(old, here) for a in t["command"]]
         for i in range(1, len(cmd)):  # the experimental data of --validation DATA
             if cmd[i - 1] == "--validation":
@@ -438,9 +469,9 @@ class ShapeCase(Case):
         out = r.fresh(os.path.join(r.runs, "dambreak_2d_shape"))
         np_ = r.np_for(1)
         self.ranks = (np_, 1)
-        rc, self.seconds = r.sh(["bash", "-c", 'source scripts/common.sh; ensure_deps; ensure_build; mpi_env; '
-                                 f'mrmps_validation_run {np_} cases/dambreak_2d.yaml "$0" output.interval=0.05', out],
-                                out + ".validate.log")
+        rc, self.seconds = r.validate(["bash", "-c", 'source scripts/common.sh; ensure_deps; ensure_build; mpi_env; '
+                                       f'mrmps_validation_run {np_} cases/dambreak_2d.yaml "$0" output.interval=0.05', out],
+                                      out + ".validate.log", [out])
         if rc != 0:
             self.ok, self.result = False, r.failure(out, rc)
             return
@@ -470,8 +501,9 @@ class Obstacle2DCase(Case):
         np_ = r.np_for(1)
         self.ranks = (np_, 1)
         figs = os.path.join(r.out, "figures")
-        rc, self.seconds = r.sh([os.path.join(ROOT, "scripts", "validate_obstacle_2d"), "--np", str(np_),
-                                 "--out", out, "--docs", figs], out + ".validate.log")
+        rc, self.seconds = r.validate([os.path.join(ROOT, "scripts", "validate_obstacle_2d"), "--np", str(np_),
+                                       "--out", out, "--docs", figs], out + ".validate.log",
+                                      [os.path.join(out, c) for c in ("uni_fine", "uni_coarse", "multi")])
         if rc != 0:
             self.ok, self.result = False, r.failure(out, rc)
             return
@@ -545,9 +577,9 @@ class WaterEntryCase(Case):
         out = r.fresh(os.path.join(r.runs, "water_entry_coarse"))
         np_ = r.np_for(1)
         self.ranks = (np_, 1)
-        rc, self.seconds = r.sh([os.path.join(ROOT, "scripts", "validate_water_entry"),
+        rc, self.seconds = r.validate([os.path.join(ROOT, "scripts", "validate_water_entry"),
                                  os.path.join(ROOT, "cases", "water_entry_3d", "coarse.yaml"), "--np", str(np_),
-                                 "--out", out, "--validation", r.vdir], out + ".validate.log")
+                                 "--out", out, "--validation", r.vdir], out + ".validate.log", [out])
         if rc != 0:
             self.ok, self.result = False, r.failure(out, rc)
             return
@@ -582,9 +614,9 @@ class Dambreak3DCase(Case):
         out = r.fresh(os.path.join(r.runs, "dambreak_3d_coarse"))
         np_ = r.np_for(2)
         self.ranks = (np_, 2)
-        rc, self.seconds = r.sh([os.path.join(ROOT, "scripts", "validate_dambreak_3d"),
+        rc, self.seconds = r.validate([os.path.join(ROOT, "scripts", "validate_dambreak_3d"),
                                  os.path.join(ROOT, "cases", "dambreak_3d", "coarse.yaml"), "--np", str(np_),
-                                 "--out", out, "--validation", r.vdir], out + ".validate.log")
+                                 "--out", out, "--validation", r.vdir], out + ".validate.log", [out])
         if rc != 0:
             self.ok, self.result = False, r.failure(out, rc)
             return
@@ -619,9 +651,9 @@ class Obstacle3DCase(Case):
         np_ = r.np_for(1)
         self.ranks = (np_, 1)
         figs = os.path.join(r.out, "figures")
-        rc, self.seconds = r.sh([os.path.join(ROOT, "scripts", "validate_dambreak_obstacle_3d"),
+        rc, self.seconds = r.validate([os.path.join(ROOT, "scripts", "validate_dambreak_obstacle_3d"),
                                  os.path.join(ROOT, "cases", "dambreak_obstacle_3d", "coarse.yaml"), "--np", str(np_),
-                                 "--out", out, "--validation", r.vdir, "--figures", figs], out + ".validate.log")
+                                 "--out", out, "--validation", r.vdir, "--figures", figs], out + ".validate.log", [out])
         if rc != 0:
             self.ok, self.result = False, r.failure(out, rc)
             return
@@ -690,8 +722,7 @@ def write_page(r, cases):
 
 def report(r, cases, t, s, total, skip_long):
     L = ["# Validation report", "",
-         f"`scripts/validate --report {r.out}" + (f" --np {r.np_long}" if r.np_long else "") +
-         (" --skip-long" if skip_long else "") + f"`: {time.strftime('%Y-%m-%d %H:%M')}, "
+         f"`scripts/validate {' '.join(sys.argv[1:])}`: {time.strftime('%Y-%m-%d %H:%M')}, "
          f"{total / 60:.1f} min wall in all, load now {open('/proc/loadavg').read().split()[0]}.", "",
          "| case | result | target | wall | tables | figures |", "|---|---|---|---|---|---|"]
     for c in cases:
@@ -705,6 +736,9 @@ def report(r, cases, t, s, total, skip_long):
         for sub in getattr(c, "sub", []):
             L.append(f"| — `{sub['name']}` | **{'PASS' if sub['ok'] else 'FAIL'}**: {sub['result']} | {sub['target']} | "
                      f"{sub['seconds'] / 60:.1f} min | | |")
+    if r.analyse_only:
+        L += ["", "(--analyse-only: the checks and analyses of the runs in DIR/runs; the wall times are theirs, "
+              "not the runs'.)"]
     L += ["", "Summary rows regenerated: %d; kept as they were (not rerun): %d" % (len(s.replaced), len(s.unknown))]
     L += [f"- not rerun: {k}" for k in s.unknown]
     L += [f"- **generated but not on the page**: {k}" for k in s.unused]
@@ -755,11 +789,13 @@ def main():
     validation.add_option(ap)
     ap.add_argument("--skip-long", action="store_true", help="the test suite's checks only")
     ap.add_argument("--cases", help="comma-separated subset of: " + ", ".join(C.key for C in CASES))
+    ap.add_argument("--analyse-only", action="store_true",
+                    help="no solver runs: the checks and analyses of the runs an earlier report left in DIR/runs")
     a = ap.parse_args()
     only = set(a.cases.split(",")) if a.cases else None
     if only and only - {C.key for C in CASES}:
         ap.error("unknown --cases: " + ", ".join(sorted(only - {C.key for C in CASES})))
-    r = Runner(os.path.abspath(a.report), a.np, os.path.abspath(a.validation))
+    r = Runner(os.path.abspath(a.report), a.np, os.path.abspath(a.validation), a.analyse_only)
     t0 = time.time()
     cases = [C() for C in CASES]
     for c in cases:
