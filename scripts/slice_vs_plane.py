@@ -10,8 +10,11 @@ For each SLICE against PLANE (run directories of scripts/validate_slice_vs_plane
   the plane's travel from the column;
 - the mechanical energy per metre of span (kinetic + potential of the fluid; a slice's divided
   by its width), as E(t) / E(0), at the plane's first impact on the far wall;
-- the 10 ms running-mean peaks at P1 and P2 (P / rho g H), whole run.
-Targets: front and peaks within 5%, energy within 2 points of E(0). Prints a markdown table
+- the 10 ms running-mean peaks at P1 and P2 (P / rho g H), whole run, and the 50 ms ones; and the
+  noise of each signal: the RMS of its 10 ms mean about its 100 ms mean while the probe is wet.
+  MPS pressure oscillates on a few tens of ms, more in 2D (fewer neighbours), so the 10 ms peak
+  of a noisier signal is higher for the same load; the 50 ms peak shows the load.
+Targets: front and 10 ms peaks within 5%, energy within 2 points of E(0). Prints a markdown table
 (also <prefix>.md) and plots front, energy and both probes (<prefix>.png; default prefix
 PLANE/slice_vs_plane).
 """
@@ -25,6 +28,8 @@ from mrmps_post import case, fields, plotting, series
 from mrmps_post.signals import running_mean
 
 SMOOTH = 0.010   # s: running mean of the probe pressures
+LOAD = 0.050     # s: the longer mean that shows the load under the oscillations
+NOISE_REF = 0.100  # s: the mean the noise is measured about
 FRONT_TOL = 5.0  # % of the travel
 PEAK_TOL = 5.0   # %
 ENERGY_TOL = 2.0  # points of E(0)
@@ -56,8 +61,13 @@ def probe_peaks(outdir, H, rho, g):
     out = {}
     for name in ("P1", "P2"):
         p = s.probe(name)
-        mean = running_mean(p["time"], p["pressure"], SMOOTH) / (rho * g * H)
-        out[name] = (p["time"], mean, float(mean.max()))
+        t, scale = p["time"], rho * g * H
+        mean = running_mean(t, p["pressure"], SMOOTH) / scale
+        load = running_mean(t, p["pressure"], LOAD) / scale
+        ref = running_mean(t, p["pressure"], NOISE_REF) / scale
+        wet = ref > 0.02
+        noise = float(np.sqrt(np.mean((mean[wet] - ref[wet]) ** 2))) if wet.any() else float("nan")
+        out[name] = (t, mean, float(mean.max()), float(load.max()), noise)
     return out
 
 
@@ -96,10 +106,19 @@ def main():
     rho, g = c.density, float(np.linalg.norm(c.gravity))
     wall, x0 = c.tank.max[0], c.fluid[0].max[0]
     pp = probe_peaks(a.plane, H, rho, g)
+    def probes(sp, ref=None):
+        cells = []
+        for n in ("P1", "P2"):
+            d10 = "" if ref is None else f" ({100 * (sp[n][2] - ref[n][2]) / ref[n][2]:+.1f}%)"
+            d50 = "" if ref is None else f" ({100 * (sp[n][3] - ref[n][3]) / ref[n][3]:+.1f}%)"
+            cells.append(f"{sp[n][2]:.3f}{d10} | {sp[n][3]:.3f}{d50} | {sp[n][4]:.3f}")
+        return " | ".join(cells)
+
     rows = ["| run | far wall reached (s) | front, largest difference (% of travel) | E/E(0) at the plane's impact "
-            "| P1 10 ms peak | P2 10 ms peak | within the targets |", "|---|---|---|---|---|---|---|",
+            "| P1 10 ms peak | P1 50 ms peak | P1 noise | P2 10 ms peak | P2 50 ms peak | P2 noise "
+            "| within the targets |", "|" + "---|" * 11,
             f"| plane (2D) | {impact_time(plane, wall):.3f} | – | {compare(plane, plane, wall, x0)['energy_plane']:.4f} "
-            f"| {pp['P1'][2]:.3f} | {pp['P2'][2]:.3f} | – |"]
+            f"| {probes(pp)} | – |"]
     histories = []
     for label, d in zip(labels, a.slices):
         h = run_history(d)
@@ -109,8 +128,7 @@ def main():
         de = 100 * (r["energy_slice"] - r["energy_plane"])
         ok = r["front"] <= FRONT_TOL and abs(de) <= ENERGY_TOL and all(abs(x) <= PEAK_TOL for x in dp.values())
         rows.append(f"| {label} | {r['t_impact_slice']:.3f} | {r['front']:.1f} | {r['energy_slice']:.4f} "
-                    f"({de:+.1f} points) | {sp['P1'][2]:.3f} ({dp['P1']:+.1f}%) | {sp['P2'][2]:.3f} ({dp['P2']:+.1f}%) "
-                    f"| {'yes' if ok else 'no'} |")
+                    f"({de:+.1f} points) | {probes(sp, pp)} | {'yes' if ok else 'no'} |")
         histories.append((label, h, sp))
     text = "\n".join(rows)
     print(text)
