@@ -272,7 +272,6 @@ std::string write_checkpoint(MPI_Comm comm, const CaseParams& p, const CellGrid&
   MPI_Comm_rank(comm, &rank);
   MPI_Comm_size(comm, &size);
   const std::string dir = p.output.dir + "/checkpoints", path = dir + "/" + checkpoint_name(run.step);
-  const std::string tmp = path + ".tmp";
   std::string err;
   if (rank == 0) {
     std::error_code ec;
@@ -282,10 +281,8 @@ std::string write_checkpoint(MPI_Comm comm, const CaseParams& p, const CellGrid&
   collective_error(comm, err);
 
   const long long n = static_cast<long long>(P.n_owned);
-  long long offset = 0, total = 0;
-  MPI_Exscan(&n, &offset, 1, MPI_LONG_LONG, MPI_SUM, comm);
-  if (rank == 0) offset = 0;
-  MPI_Allreduce(&n, &total, 1, MPI_LONG_LONG, MPI_SUM, comm);
+  const GlobalRows rows = global_rows(comm, n);
+  const long long offset = rows.offset, total = rows.total;
   std::vector<int64_t> counts(size, 0);
   const int64_t n64 = n;
   MPI_Allgather(&n64, 1, MPI_INT64_T, counts.data(), 1, MPI_INT64_T, comm);
@@ -307,20 +304,8 @@ std::string write_checkpoint(MPI_Comm comm, const CaseParams& p, const CellGrid&
   header.combine(all_sum);
   const uint64_t checksum = header.value();
 
-  std::string space;  // the particles' state and the partition, and room for HDF5's own data
-  if (rank == 0) try {
-      require_space(path, 1.05 * (double(total) * double(Particles::state_bytes()) + 4.0 * cell_owners.size()) + 2.5e5);
-    } catch (const RunError& e) {
-      space = e.what();
-    }
-  collective_error(comm, space);
-  const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
-  H5Pset_fapl_mpio(fapl, comm, MPI_INFO_NULL);
-  const hid_t file = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
-  H5Pclose(fapl);
-  if (file < 0) collective_error(comm, "cannot create checkpoint " + tmp + ": " + hdf5_error_detail());
   const bool r0 = rank == 0;
-  auto contents = [&] {  // everything after the file is created; a failure closes it (below)
+  auto contents = [&](hid_t file) {
     // Header: format, case, run state, cell grid.
     write_string_attribute(file, "format", kFormat);
     write_string_attribute(file, "case_file", p.case_file);
@@ -352,28 +337,16 @@ std::string write_checkpoint(MPI_Comm comm, const CaseParams& p, const CellGrid&
     write_attribute(file, "checksum", H5T_NATIVE_UINT64, &checksum);
     write_string_attribute(file, "parameters", parameters_text(p.resolved));
   };
+  // The particles' state and the partition, and room for HDF5's own data.
+  const double bytes = 1.05 * (double(total) * double(Particles::state_bytes()) + 4.0 * cell_owners.size()) + 2.5e5;
+  write_whole_file(comm, path, bytes, contents);
   std::string error;
-  try {
-    contents();
-  } catch (const RunError& e) {
-    error = e.what();
-  }
-  if (!close_file(file) && error.empty()) error = "closing it: " + hdf5_error_detail();
-  int failed = error.empty() ? 0 : 1, any = 0;
-  MPI_Allreduce(&failed, &any, 1, MPI_INT, MPI_MAX, comm);
-  if (r0) {
-    if (any) std::remove(tmp.c_str());
-    else {
-      try {  // flushed before it takes its name; `latest` only then
-        sync_file(tmp);
-        commit_file(tmp, path);
-        write_text_file(dir + "/latest", fs::absolute(path).lexically_normal().string() + "\n");
-      } catch (const RunError& e) {
-        error = e.what();
-      }
+  if (r0) try {  // `latest` only once the checkpoint has its name
+      write_text_file(dir + "/latest", fs::absolute(path).lexically_normal().string() + "\n");
+    } catch (const RunError& e) {
+      error = e.what();
     }
-  }
-  collective_error(comm, error.empty() ? "" : "writing checkpoint " + path + ": " + error);
+  collective_error(comm, error);
   return path;
 }
 

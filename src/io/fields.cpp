@@ -16,60 +16,20 @@
 namespace mrmps {
 
 void write_fields(MPI_Comm comm, const std::string& path, double time, long step, const Particles& P) {
-  int rank;
-  MPI_Comm_rank(comm, &rank);
-  const long long n = static_cast<long long>(P.n_owned);
-  long long offset = 0, total = 0;
-  MPI_Exscan(&n, &offset, 1, MPI_LONG_LONG, MPI_SUM, comm);
-  if (rank == 0) offset = 0;
-  MPI_Allreduce(&n, &total, 1, MPI_LONG_LONG, MPI_SUM, comm);
-
-  const std::string tmp = path + ".tmp";
-  // Every field's bytes per particle, and room for HDF5's own data (rank 0 decides for all).
+  const GlobalRows rows = global_rows(comm, static_cast<long long>(P.n_owned));
+  const long long offset = rows.offset, total = rows.total;
+  // Every field's bytes per particle, and room for HDF5's own data.
   std::size_t per_particle = 0;
   Particles::fields(P, [&](const char*, const auto& v, FieldRole role, const auto&) {
     using T = typename std::decay_t<decltype(v)>::value_type;
     if (role != FieldRole::kScratch) per_particle += sizeof(typename FileType<T>::Elem) * FileType<T>::cols;
   });
-  std::string space;
-  if (rank == 0) try {
-      require_space(path, 1.05 * double(total) * double(per_particle) + 2.5e5);
-    } catch (const RunError& e) {
-      space = e.what();
-    }
-  collective_error(comm, space);
-  const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
-  H5Pset_fapl_mpio(fapl, comm, MPI_INFO_NULL);
-  const hid_t file = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
-  H5Pclose(fapl);
-  std::string error = file < 0 ? "cannot create " + tmp + ": " + hdf5_error_detail() : "";
-  if (file >= 0) {
-    try {
-      const int64_t step64 = step;
-      write_attribute(file, "time", H5T_NATIVE_DOUBLE, &time);
-      write_attribute(file, "step", H5T_NATIVE_INT64, &step64);
-      write_particle_fields(file, total, offset, P, true);
-    } catch (const RunError& e) {
-      error = e.what();
-    }
-    if (!close_file(file) && error.empty()) error = "closing it: " + hdf5_error_detail();
-  }
-  // The datasets are written collectively: every rank fails together, and the partial file
-  // is removed; the finished one is flushed to the disk before it takes its name.
-  int failed = error.empty() ? 0 : 1, any = 0;
-  MPI_Allreduce(&failed, &any, 1, MPI_INT, MPI_MAX, comm);
-  if (rank == 0) {
-    if (any) std::remove(tmp.c_str());
-    else {
-      try {
-        sync_file(tmp);
-        commit_file(tmp, path);
-      } catch (const RunError& e) {
-        error = e.what();
-      }
-    }
-  }
-  collective_error(comm, error.empty() ? "" : "writing " + path + ": " + error);
+  write_whole_file(comm, path, 1.05 * double(total) * double(per_particle) + 2.5e5, [&](hid_t file) {
+    const int64_t step64 = step;
+    write_attribute(file, "time", H5T_NATIVE_DOUBLE, &time);
+    write_attribute(file, "step", H5T_NATIVE_INT64, &step64);
+    write_particle_fields(file, total, offset, P, true);
+  });
 }
 
 std::string FieldSeries::file_name(std::size_t k) const {

@@ -5,10 +5,13 @@
 #include <mpi.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <string>
 
 #include "mrmps/errors.hpp"
+#include "mrmps/io/files.hpp"
+#include "mrmps/parallel/collective.hpp"
 
 namespace mrmps {
 
@@ -138,6 +141,61 @@ void write_attribute(hid_t loc, const char* name, hid_t type, const void* v) {
   if (a >= 0) H5Aclose(a);
   H5Sclose(space);
   h5check(e, name);
+}
+
+GlobalRows global_rows(MPI_Comm comm, long long n) {
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  long long offset = 0, total = 0;
+  MPI_Exscan(&n, &offset, 1, MPI_LONG_LONG, MPI_SUM, comm);
+  if (rank == 0) offset = 0;
+  MPI_Allreduce(&n, &total, 1, MPI_LONG_LONG, MPI_SUM, comm);
+  return {offset, total};
+}
+
+void write_whole_file(MPI_Comm comm, const std::string& path, double bytes,
+                      const std::function<void(hid_t)>& contents) {
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  const std::string tmp = path + ".tmp";
+  std::string error;
+  if (rank == 0) try {
+      require_space(path, bytes);
+    } catch (const RunError& e) {
+      error = e.what();
+    }
+  collective_error(comm, error);
+  const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+  H5Pset_fapl_mpio(fapl, comm, MPI_INFO_NULL);
+  const hid_t file = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
+  H5Pclose(fapl);
+  if (file < 0) {
+    error = "cannot create " + tmp + ": " + hdf5_error_detail();
+  } else {
+    try {
+      contents(file);
+    } catch (const RunError& e) {
+      error = e.what();
+    }
+    if (!close_file(file) && error.empty()) error = "closing it: " + hdf5_error_detail();
+  }
+  // Every rank fails together: the partial file is removed; the finished one is flushed to
+  // the disk before it takes its name.
+  int failed = error.empty() ? 0 : 1, any = 0;
+  MPI_Allreduce(&failed, &any, 1, MPI_INT, MPI_MAX, comm);
+  if (rank == 0) {
+    if (any) {
+      std::remove(tmp.c_str());
+    } else {
+      try {
+        sync_file(tmp);
+        commit_file(tmp, path);
+      } catch (const RunError& e) {
+        error = e.what();
+      }
+    }
+  }
+  collective_error(comm, error.empty() ? "" : "writing " + path + ": " + error);
 }
 
 void write_particle_fields(hid_t file, hsize_t total, hsize_t offset, const Particles& P, bool with_derived) {

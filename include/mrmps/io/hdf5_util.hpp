@@ -3,6 +3,9 @@
 /// Helpers for the parallel HDF5 files (fields, checkpoints): datasets of rows written and read
 /// collectively, and the particle fields of Particles::fields as datasets of their own names.
 #include <hdf5.h>
+#include <mpi.h>
+
+#include <functional>
 
 #include <string>
 #include <vector>
@@ -38,6 +41,20 @@ void read_dataset(hid_t file, const char* name, hid_t type, hsize_t offset, hsiz
                   bool parallel);
 /// Write a scalar attribute of `loc`.
 void write_attribute(hid_t loc, const char* name, hid_t type, const void* v);
+
+/// This rank's first row and the rows of all ranks when each holds n rows, in rank order.
+struct GlobalRows {
+  long long offset, total;
+};
+GlobalRows global_rows(MPI_Comm comm, long long n);
+
+/// Write a parallel HDF5 file as a whole (collective): rank 0 checks that the file system has
+/// `bytes` free, every rank creates `path`.tmp with the MPI-IO driver and `contents(file)`
+/// writes it; the file is closed and, when every rank succeeded, flushed and renamed to `path`
+/// by rank 0 (else removed). On any failure every rank throws RunError "writing PATH: reason";
+/// an earlier file at `path` stays as it was.
+void write_whole_file(MPI_Comm comm, const std::string& path, double bytes,
+                      const std::function<void(hid_t)>& contents);
 
 /// The file type of a particle field: its HDF5 type and columns; the element type in the file
 /// (a flag of one byte is written as a 32-bit integer, as the field files always held).
