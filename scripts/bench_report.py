@@ -16,7 +16,7 @@ import sys
 
 from mrmps_post import paths, records
 
-ROW_PHASES = ["neigh", "halo", "assembly", "solve", "other"]
+ROW_PHASES = ["neigh", "halo", "ops", "assembly", "solve", "other"]
 
 
 def ms(r):
@@ -72,8 +72,9 @@ def size_exponents(runs, repeats):
             e = math.log(ms(b) / ms(a)) / math.log(b["particles"] / a["particles"])
             lines.append(f"  {name}, {ranks} rank(s): time per step {ms(a):.1f} -> {ms(b):.1f} ms for "
                          f"{b['particles'] / a['particles']:.2f}x the particles ({a['particles']} -> {b['particles']}): "
-                         f"N^{e:.3f} (target <= 1.15); PPE iterations {a['ppe_it']:.2f} -> {b['ppe_it']:.2f} "
-                         f"(x{b['ppe_it'] / a['ppe_it']:.2f}, target <= 1.5)")
+                         f"N^{e:.3f} (target <= 1.15, {verdict(e <= 1.15)}); PPE iterations "
+                         f"{a['ppe_it']:.2f} -> {b['ppe_it']:.2f} (x{b['ppe_it'] / a['ppe_it']:.2f}, target <= 1.5, "
+                         f"{verdict(b['ppe_it'] / a['ppe_it'] <= 1.5)})")
             if a["fluid"] and b["fluid"]:  # the walls' 3 layers are a smaller share of the finer run
                 ef = math.log(ms(b) / ms(a)) / math.log(b["fluid"] / a["fluid"])
                 lines.append(f"    per fluid particle: {b['fluid'] / a['fluid']:.2f}x the fluid particles: "
@@ -89,8 +90,12 @@ def rank_efficiency(runs, repeats):
         if (name, 1) in large and (name, 2) in large:
             one, two = large[(name, 1)], large[(name, 2)]
             lines.append(f"  {name}, {two['particles']} particles: 1 -> 2 ranks efficiency "
-                         f"{100 * ms(one) / (2 * ms(two)):.0f}% (target >= 85%)")
+                         f"{100 * ms(one) / (2 * ms(two)):.0f}% (target >= 85%, {verdict(ms(one) / (2 * ms(two)) >= 0.85)})")
     return lines
+
+
+def verdict(ok):
+    return "met" if ok else "MISSED"
 
 
 def memory(runs, repeats):
@@ -100,7 +105,7 @@ def memory(runs, repeats):
         per_particle = [r["b_per_particle_above"] for rs in repeats.values() for r in rs if r["dim"] == dim]
         if per_particle:
             lines.append(f"  {dim}D: at most {max(per_particle):.0f} B per particle above start-up "
-                         f"(target <= {limit} B)")
+                         f"(target <= {limit} B, {verdict(max(per_particle) <= limit)})")
     return lines
 
 
@@ -112,7 +117,7 @@ def targets(logdir):
     if not repeats:
         sys.exit(f"bench_report.py: no logs in {logdir}")
     runs = fastest(repeats)
-    lines = spread(repeats) + ["against issue 2's targets:"]
+    lines = spread(repeats) + ["against the targets (docs/performance.md):"]
     for target in TARGETS:
         lines += target(runs, repeats)
     return lines

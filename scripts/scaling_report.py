@@ -90,7 +90,7 @@ def spread(values, fmt):
 def print_table(runs, mode, cores):
     print(f"\n{mode} scaling, median [min–max] over repeats; ratios within each repeat:")
     print("| ranks | particles | ms/step | PPE it/step | speed-up | efficiency | "
-          "ms/step neigh / halo / assembly / solve / other | B/particle | ghosts sent | load (1 min) |")
+          "ms/step neigh / halo / operators / assembly / solve / other | B/particle | ghosts sent | load (1 min) |")
     print("|---|---|---|---|---|---|---|---|---|---|")
     for ranks, rs in by_ranks(runs).items():
         ph = " / ".join(f"{statistics.median(records.ms_per_step(r, k) for r in rs):.1f}" for k in STEP_PHASES)

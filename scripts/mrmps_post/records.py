@@ -4,7 +4,8 @@
 (the CSV columns of those tables); `for_log(log)` does it for the run of a solver log, adding
 the '# command:' and '# load:' lines the run helpers write at its top. Phase times are totals
 over the run's steps in <stem>_min_s, <stem>_avg_s, <stem>_max_s; a summary phase without a
-column of its own (e.g. "operators") is added to "other". The row keeps the whole summary
+column of its own is added to "other" (a solver log of a version before the "Operators" phase
+has its operators in "other" and nan for "ops"). The row keeps the whole summary
 under "summary" (not a CSV column) for the numbers without a column.
 """
 import os
@@ -12,10 +13,10 @@ import os
 from . import solver_log, summary
 
 # Column stem of each summary phase, and the phase's name in tables and figures.
-STEMS = {"neighbours": "neigh", "halo": "halo", "ppe_assembly": "assembly", "ppe_solve": "solve",
-         "output": "output", "other": "other"}
-STEM_NAMES = {"neigh": "Neighbour search", "halo": "Halo and migration", "assembly": "PPE assembly",
-              "solve": "PPE solve", "output": "Output", "other": "Other"}
+STEMS = {"neighbours": "neigh", "halo": "halo", "operators": "ops", "ppe_assembly": "assembly",
+         "ppe_solve": "solve", "output": "output", "other": "other"}
+STEM_NAMES = {"neigh": "Neighbour search", "halo": "Halo and migration", "ops": "Operators",
+              "assembly": "PPE assembly", "solve": "PPE solve", "output": "Output", "other": "Other"}
 STAT = ("min", "avg", "max")
 COLUMNS = ["ranks", "particles", "dim", "l0", "steps", "s_per_step"] + \
     [f"{k}_{s}_s_per_step" for k in STEM_NAMES for s in STAT] + \

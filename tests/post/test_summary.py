@@ -103,7 +103,8 @@ class RecordsTest(TempDirTest):
         self.assertEqual(r["s_per_step"], 0.05)  # the summary's number, not wall / steps
         self.assertEqual((r["ppe_it"], r["b_per_particle_above"], r["halo_sent_max"]), (6.9, 1900.0, 600))
         self.assertEqual((r["neigh_min_s"], r["neigh_avg_s"], r["neigh_max_s"]), (0.3, 0.4, 0.5))
-        self.assertAlmostEqual(r["other_avg_s"], 0.1 + 0.2)  # "operators" has no column: in "other"
+        self.assertAlmostEqual(r["other_avg_s"], 0.1)  # "operators" has a column of its own
+        self.assertAlmostEqual(r["ops_avg_s"], 0.2)
         self.assertAlmostEqual(records.ms_per_step(r, "solve"), 1e3 * 1.2 / 40)
         self.assertTrue(math.isnan(r["load1"]))
         self.assertEqual(r["summary"]["neighbours"]["per_particle"], 40.1)
@@ -127,7 +128,8 @@ class RecordsTest(TempDirTest):
             f.write(LOG)
         r = records.for_log(log)
         self.assertEqual((r["load"], r["load1"], r["log"]), ("1.50 1.20 0.90", 1.5, log))
-        self.assertAlmostEqual(r["other_avg_s"], 0.31 + 0.06)
+        self.assertAlmostEqual(r["other_avg_s"], 0.31)
+        self.assertAlmostEqual(r["ops_avg_s"], 0.06)
 
     def test_row_of_a_run_directory_reads_its_summary(self):
         run = self.path("run")
