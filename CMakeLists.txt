@@ -38,7 +38,8 @@ find_path(METIS_INCLUDE_DIR metis.h REQUIRED)
 find_library(METIS_LIBRARY metis REQUIRED)
 
 # The layers, each a library of its own (README, "Layout"):
-#   numerics  kernel, particles, cells, neighbour search, operators, free surface, collision: Eigen only
+#   numerics  kernel, particles, cells, neighbour search, operators, free surface, collision,
+#             refinement (splitting and merging): Eigen only
 #   setup     the case's geometry and bodies, and the initial particles
 #   case      reading case files (yaml-cpp) into the settings structs
 #   parallel  partition (METIS), migration, halo, load balance (MPI)
@@ -52,6 +53,7 @@ add_library(mrmps_numerics STATIC
   src/numerics/operators.cpp
   src/numerics/free_surface.cpp
   src/numerics/collision.cpp
+  src/numerics/refinement.cpp
 )
 target_include_directories(mrmps_numerics PUBLIC include)
 target_link_libraries(mrmps_numerics PUBLIC Eigen3::Eigen)
@@ -90,6 +92,7 @@ add_library(mrmps_solver STATIC
   src/solver/simulation_checkpoint.cpp
   src/solver/run_summary.cpp
   src/solver/preflight.cpp
+  src/solver/adaptive_resolution.cpp
   ${MRMPS_VERSION_CPP}
 )
 add_dependencies(mrmps_solver mrmps_version_file)

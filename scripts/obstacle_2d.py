@@ -1,9 +1,9 @@
 #!/usr/bin/python3
-"""Analysis of the three runs of scripts/validate_obstacle_2d (Uni-Fine, Uni-Coarse, Multi).
+"""Analysis of the runs of scripts/validate_obstacle_2d (Uni-Fine, Uni-Coarse, Multi, Adaptive).
 
 usage: obstacle_2d.py RUNS_DIR [--docs DIR]
 
-RUNS_DIR holds uni_fine/, uni_coarse/, multi/ (outputs) and <case>.log (solver logs); steps,
+RUNS_DIR holds uni_fine/, uni_coarse/, multi/, adaptive/ (outputs; the ones present are used) and <case>.log (solver logs); steps,
 wall and CPU time come from each run's summary.json, or from its log. The tank and the
 obstacle are each run's (resolved.yaml).
 
@@ -33,7 +33,8 @@ import numpy as np
 
 from mrmps_post import case, fields, plotting, summary
 
-CASES = [("uni_fine", "Uni-Fine 0.002"), ("uni_coarse", "Uni-Coarse 0.008"), ("multi", "Multi 0.002/0.004/0.008")]
+CASES = [("uni_fine", "Uni-Fine 0.002"), ("uni_coarse", "Uni-Coarse 0.008"), ("multi", "Multi 0.002/0.004/0.008"),
+         ("adaptive", "Adaptive 0.002/0.004/0.008")]
 MARGIN = 0.03  # m: the views extend this far past the tank's inner faces (walls included)
 VIEW_TOP = 0.35  # m: top of the views
 

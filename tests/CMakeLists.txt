@@ -20,7 +20,7 @@ set(MPIRUN_PRE ${MPIEXEC_PREFLAGS} --oversubscribe --bind-to none)
 # (Eigen), which shows it stands on its own; unit_tests covers case reading, geometry, the
 # serial parts of balance and run control, and the docs' case reference.
 add_executable(unit_numerics test_particles.cpp test_operators.cpp test_free_surface.cpp test_collision.cpp
-               test_multires.cpp test_neighbor_search.cpp)
+               test_multires.cpp test_neighbor_search.cpp test_refinement.cpp)
 target_link_libraries(unit_numerics PRIVATE mrmps_numerics GTest::gtest_main)
 add_test(NAME unit_numerics COMMAND unit_numerics)
 add_executable(unit_tests test_case_config.cpp test_case_reference.cpp test_geometry.cpp test_balance.cpp
@@ -490,6 +490,39 @@ mrmps_bad(restart_dimension "key 'restart': .*it is a checkpoint of a 2D case, t
 mrmps_bad(restart_grid "key 'restart': .*its cell grid differs from this case's"
           ${CMAKE_SOURCE_DIR}/cases/dambreak_2d.yaml particles.spacing=0.008 restart=${CKPT20} output.dir=${RUNS}/bad_restart)
 set_tests_properties(bad_input_restart_dimension bad_input_restart_grid PROPERTIES FIXTURES_REQUIRED run_restart_first)
+
+# Adaptive resolution (docs/numerics.md, "Adaptive resolution"). A tank at rest with a refined
+# band across its middle: calm after 1 s, no pressure jump at the band's faces.
+mrmps_run(run_hydrostatic_adaptive_2d 2 hydrostatic_adaptive_2d.yaml)
+mrmps_check(check_hydrostatic_adaptive_2d run_hydrostatic_adaptive_2d ${CMAKE_CURRENT_SOURCE_DIR}/check_hydrostatic.py
+            ${RUNS}/run_hydrostatic_adaptive_2d --depth 0.3 --time 1.0 --jump 0.15 --jump 0.25)
+# The coarse 2D dam break whose surge runs through a refined box on the floor: it splits on the
+# way in and merges on the way out. 600 steps: fluid mass exact, ids unique, momentum kept to
+# round-off, the children's first pressure (tests/check_refinement.py).
+set(ADAPTIVE_KEYS particles.spacing=0.004 "resolution.refinement=[{min: [0.148, 0.0], max: [0.252, 0.052], spacing: 0.002}]"
+    output.interval=0 output.every_steps=50 -pressure_ksp_rtol 1e-10)
+mrmps_run(run_adaptive_2d 2 dambreak_2d.yaml ${ADAPTIVE_KEYS} time.max_steps=600)
+mrmps_check(check_adaptive_2d run_adaptive_2d ${CMAKE_CURRENT_SOURCE_DIR}/check_refinement.py ${RUNS}/run_adaptive_2d
+            --depth 0.292)
+# Restart in the middle of it (step 300, splits and merges under way): bitwise equal to the straight run.
+set(ADAPTIVE_CKPT ${RUNS}/run_adaptive_first/checkpoints/000300.h5)
+mrmps_run(run_adaptive_first 2 dambreak_2d.yaml ${ADAPTIVE_KEYS} time.max_steps=300 checkpoint.every_steps=300)
+mrmps_run(run_adaptive_second 2 dambreak_2d.yaml ${ADAPTIVE_KEYS} time.max_steps=600 restart=${ADAPTIVE_CKPT}
+          output.dir=${RUNS}/run_adaptive_first)
+set_tests_properties(run_adaptive_second PROPERTIES FIXTURES_REQUIRED run_adaptive_first)
+mrmps_check(check_adaptive_restart_exact "run_adaptive_2d;run_adaptive_second"
+            ${CMAKE_CURRENT_SOURCE_DIR}/compare_fields.py ${RUNS}/run_adaptive_2d ${RUNS}/run_adaptive_first --exact)
+# Rank invariance while it splits and merges: from the same checkpoint, 300 steps at np 1, 2, 4.
+foreach(np 1 2 4)
+  mrmps_run(run_adaptive_invariance_np_${np} ${np} dambreak_2d.yaml ${ADAPTIVE_KEYS} time.max_steps=600
+            output.every_steps=100 restart=${ADAPTIVE_CKPT})
+  set_tests_properties(run_adaptive_invariance_np_${np} PROPERTIES FIXTURES_REQUIRED run_adaptive_first)
+endforeach()
+foreach(np 2 4)
+  mrmps_check(check_adaptive_invariance_np_${np} "run_adaptive_invariance_np_1;run_adaptive_invariance_np_${np}"
+              ${CMAKE_CURRENT_SOURCE_DIR}/compare_fields.py ${RUNS}/run_adaptive_invariance_np_1
+              ${RUNS}/run_adaptive_invariance_np_${np} --rtol 1e-6)
+endforeach()
 
 # Stored regression references (tests/check_regression.py, which says how to regenerate them):
 # 100 steps of the coarse 2D dam break and of a body rising in the tank, at KSP rtol 1e-12.

@@ -5,6 +5,9 @@ Asserts: bottom pressure (fluid particles of the lowest row) within 2% of rho g 
 largest fluid speed below 1% of sqrt(g H). Prints the least-squares slope of p(y) too.
 With --interface Y (multi-resolution tanks): no fluid particle ends more than one coarse
 spacing on the other side of the height Y that separated the sizes at t = 0.
+With --jump X (a refinement region's vertical face at x = X): the mean of p - rho g (H - y)
+over the fluid within one coarse spacing on either side of the face (below the top three
+coarse rows) differs by at most --jump-tol rho g H between the sides.
 """
 import argparse
 import sys
@@ -22,6 +25,8 @@ ap.add_argument("--g", type=float, default=9.81)
 ap.add_argument("--pressure-tol", type=float, default=0.02)
 ap.add_argument("--speed-tol", type=float, default=0.01)
 ap.add_argument("--interface", type=float, help="height of the resolution interface at t = 0")
+ap.add_argument("--jump", type=float, action="append", default=[], help="x of a vertical region face")
+ap.add_argument("--jump-tol", type=float, default=0.02, help="largest pressure jump, a fraction of rho g H")
 a = ap.parse_args()
 
 if not fields.field_files(a.outdir):
@@ -59,6 +64,24 @@ if a.interface is not None:
           f"(sizes {sorted(set(np.round(size[fluid], 9)))}; limit 1)")
     if worst > 1:
         print("FAIL: particles drifted across the resolution interface"); ok = False
+coarse = size[fluid].max()
+for X in a.jump:
+    xf = x[fluid, 0]
+    deep = y < H - 3 * coarse
+    residual = pf - rho * g * (H - y)
+    left = deep & (xf >= X - coarse) & (xf < X)
+    right = deep & (xf >= X) & (xf < X + coarse)
+    if not left.any() or not right.any():
+        print(f"FAIL: no fluid beside x = {X}"); ok = False
+        continue
+    jump = (residual[right].mean() - residual[left].mean()) / (rho * g * H)
+    print(f"face x = {X}: mean p - rho g (H - y) {residual[left].mean():+.1f} Pa on the left "
+          f"({left.sum()} particles, sizes {sorted(set(np.round(size[fluid][left], 9)))}), "
+          f"{residual[right].mean():+.1f} Pa on the right ({right.sum()}, sizes "
+          f"{sorted(set(np.round(size[fluid][right], 9)))}): jump {100 * jump:+.2f}% of rho g H "
+          f"(limit {100 * a.jump_tol:.0f}%)")
+    if abs(jump) > a.jump_tol:
+        print("FAIL: pressure jump at the region face"); ok = False
 if t < a.time - 1e-9:
     print(f"FAIL: the run reached only t = {t}"); ok = False
 if abs(err_bottom) > a.pressure_tol:

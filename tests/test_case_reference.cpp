@@ -70,7 +70,8 @@ CaseParams minimal_case(int dim) {
 }
 
 /// A 2D case that uses every key: zones, obstacles, a periodic axis, probes, gauges, a box
-/// body (optional keys left at their defaults) and a cylinder, checkpoints, PETSc options.
+/// body (optional keys left at their defaults) and a cylinder, refinement regions (a box and
+/// one that follows the cylinder), checkpoints, PETSc options.
 CaseParams full_case() {
   const std::vector<std::string> o = {
       "geometry.obstacles=[{min: [0.1, 0.0], max: [0.15, 0.05]}]",
@@ -79,6 +80,7 @@ CaseParams full_case() {
       "gauges=[{name: g, position: [0.3]}]",
       "bodies=[{name: box, min: [0.25, 0.3], max: [0.3, 0.35], density: 500}, "
       "{name: cyl, shape: cylinder, centre: [0.3, 0.2], radius: 0.03, mass: 2, velocity: -1, motion: vertical}]",
+      "resolution.refinement=[{min: [0.0, 0.2], max: [0.2, 0.3], spacing: 0.005}, {body: cyl, spacing: 0.0025}]",
       "petsc.pressure_ksp_rtol=1e-9",
       "restart_allow=[ppe.gamma]",
   };

@@ -179,6 +179,7 @@ CaseParams read_case(const std::string& file, const std::vector<std::string>& ov
   p.output = read_output(c, p.name, p.time);
   p.series = read_series(c, D, p.geometry);
   p.bodies = read_bodies(c, D, p.geometry, spacing);
+  read_refinement(c, D, p.resolution, p.bodies);
   p.checkpoint = read_checkpoint_settings(c);
   p.restart = c.get_string("restart", p.restart);
   for (std::size_t k = 0, n = c.count("restart_allow"); k < n; ++k)

@@ -109,4 +109,64 @@ void check_periodic(Config& c, int dim, const GeometrySettings& g, const KernelS
   }
 }
 
+namespace {
+
+/// True when L = base / 2^k for an integer k (k >= 1 with `finer`, any k otherwise).
+bool is_power_of_two_ratio(double L, double base, bool finer) {
+  const double k = std::log2(base / L);
+  return std::abs(k - std::round(k)) < 1e-9 && (!finer || std::round(k) >= 1);
+}
+
+/// The box of a region that follows body b: its bounding box grown by `margin` (not along z
+/// in 2D), as at t = 0.
+Box body_region_box(const BodySpec& b, int dim, double margin) {
+  Box box = b.box;
+  for (int d = 0; d < dim; ++d) {
+    box.min[d] -= margin;
+    box.max[d] += margin;
+  }
+  return box;
+}
+
+}  // namespace
+
+void read_refinement(Config& c, int dim, ResolutionSettings& r, const BodiesSettings& bodies) {
+  RefinementSettings& s = r.refinement;
+  for (std::size_t i = 0, n = c.count("resolution.refinement"); i < n; ++i) {
+    const std::string path = "resolution.refinement." + std::to_string(i);
+    RefinementRegion g;
+    g.spacing = c.require_double(path + ".spacing");
+    require_positive(c, path + ".spacing", g.spacing);
+    if (!is_power_of_two_ratio(g.spacing, r.spacing, true))
+      c.fail(path + ".spacing", "must be particles.spacing (" + format_number(r.spacing) +
+                                    ") divided by a power of two (2, 4, 8, ...), got " + format_number(g.spacing));
+    g.merge = c.get_bool(path + ".merge", g.merge);
+    if (c.has(path + ".body")) {
+      const std::string name = c.get_string(path + ".body", "");
+      for (std::size_t b = 0; b < bodies.list.size(); ++b)
+        if (bodies.list[b].name == name) g.body = static_cast<int>(b);
+      if (g.body < 0) c.fail(path + ".body", "no body named '" + name + "' in bodies[]");
+      if (c.has(path + ".min") || c.has(path + ".max"))
+        c.fail(path, "a region follows a body (key 'body') or is a box (keys 'min', 'max'), not both");
+      g.margin = c.get_double(path + ".margin", 2 * r.spacing);  // derived default
+      if (!(g.margin >= 0)) c.fail(path + ".margin", "must not be negative");
+      g.box = body_region_box(bodies.list[g.body], dim, g.margin);
+    } else {
+      g.box = read_box(c, path, dim);
+    }
+    s.regions.push_back(g);
+  }
+  s.merge_margin = c.get_double("resolution.merge_margin", s.merge_margin);
+  if (!(s.merge_margin >= 0)) c.fail("resolution.merge_margin", "must not be negative");
+  s.split_clearance = c.get_double("resolution.split_clearance", s.split_clearance);
+  if (!(s.split_clearance >= 0 && s.split_clearance < 1)) c.fail("resolution.split_clearance", "must lie in [0, 1)");
+  if (!s.active()) return;
+  // A split halves and a merge doubles: every level must be on the chain particles.spacing x 2^k.
+  for (std::size_t i = 0; i < r.zones.size(); ++i)
+    if (!is_power_of_two_ratio(r.zones[i].spacing, r.spacing, false))
+      c.fail("resolution.zones." + std::to_string(i) + ".spacing",
+             "with resolution.refinement, every zone spacing must be particles.spacing (" + format_number(r.spacing) +
+                 ") times a power of two, got " + format_number(r.zones[i].spacing));
+}
+
 }  // namespace mrmps

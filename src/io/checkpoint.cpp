@@ -114,6 +114,7 @@ void add_header_checksum(Checksum& c, const RunState& run, const std::vector<int
   c.add_value("last_output_step", run.last_output_step);
   c.add("body_state", run.bodies, run.bodies.size(), 0);
   c.add("balance_state", run.balance, run.balance.size(), 0);
+  if (run.next_id >= 0) c.add_value("next_id", run.next_id);  // runs with refinement regions only
 }
 
 /// The resolved parameters as the attribute `parameters` holds them: "key: value" lines.
@@ -225,6 +226,8 @@ void read_info(hid_t file, CheckpointInfo& c, bool parallel) {
   get_long("last_output_step", r.last_output_step);
   r.bodies = read_doubles_attribute(file, "body_state");
   r.balance = read_doubles_attribute(file, "balance_state");  // absent in the oldest checkpoints
+  int64_t next_id = -1;
+  if (read_attribute(file, "next_id", H5T_NATIVE_INT64, &next_id)) r.next_id = next_id;  // refinement only
   const long long k = dataset_rows(file, "field_time");
   if (k < 0 || dataset_rows(file, "field_count") != k) throw RunError("datasets field_time, field_count");
   std::vector<double> t(k);
@@ -324,6 +327,10 @@ std::string write_checkpoint(MPI_Comm comm, const CaseParams& p, const CellGrid&
       write_array_attribute(file, "body_state", H5T_NATIVE_DOUBLE, run.bodies.size(), run.bodies.data());
     if (!run.balance.empty())
       write_array_attribute(file, "balance_state", H5T_NATIVE_DOUBLE, run.balance.size(), run.balance.data());
+    if (run.next_id >= 0) {
+      const int64_t next_id = run.next_id;
+      write_attribute(file, "next_id", H5T_NATIVE_INT64, &next_id);
+    }
 
     // Particles: each rank's owned block, in its local order (rank order in the file).
     write_particle_fields(file, total, offset, P, false);

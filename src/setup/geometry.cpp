@@ -18,6 +18,7 @@ namespace mrmps {
 std::vector<double> ResolutionSettings::levels() const {
   std::vector<double> lv{spacing};
   for (const auto& z : zones) lv.push_back(z.spacing);
+  for (const auto& r : refinement.regions) lv.push_back(r.spacing);
   std::sort(lv.begin(), lv.end());
   lv.erase(std::unique(lv.begin(), lv.end()), lv.end());
   return lv;
@@ -37,12 +38,13 @@ struct Lattice {
     return x;
   }
   /// True when the point belongs to this level: the zone of the point (a wall point: of its
-  /// projection on the tank interior, so walls take the size of the zone beside them).
-  bool owns(const Vec3& x) const {
+  /// projection on the tank interior, so walls take the size of the zone beside them). A
+  /// solid point takes the solid size there (ResolutionSettings::solid_spacing_at).
+  bool owns(const Vec3& x, bool solid = false) const {
     Vec3 key = x;
     const double eps = 1e-9 * L;
     for (int d = 0; d < p.dim; ++d) key[d] = std::clamp(x[d], p.geometry.tank.min[d] + eps, p.geometry.tank.max[d] - eps);
-    return p.resolution.spacing_at(key) == L;
+    return (solid ? p.resolution.solid_spacing_at(key) : p.resolution.spacing_at(key)) == L;
   }
   bool in_obstacle(const Vec3& x) const {
     for (const auto& b : p.geometry.obstacles)
@@ -112,7 +114,7 @@ void add_solids(const Lattice& lat, Particles& P, int64_t& next_id, const Partic
     const int layer = lat.layer(i);
     if (layer == 0 || layer > nl) return;
     const Vec3 x = lat.position(i);
-    if (!lat.owns(x)) return;
+    if (!lat.owns(x, true)) return;
     const int32_t kind = layer == 1 ? kWall : kDummy;
     const int64_t id = next_id++;
     if (store(x, kind, id)) P.push_back(x, Vec3::Zero(), 0.0, kind, lat.L, id);
@@ -178,6 +180,15 @@ double particle_count_bound(const CaseParams& p) {
     if (L == p.resolution.spacing) regions.push_back(grown(geo.tank, 1e9));
     for (const Zone& z : p.resolution.zones)
       if (z.spacing == L) regions.push_back(grown(z.box, (geo.wall_layers + 1) * L));
+    for (const RefinementRegion& r : p.resolution.refinement.regions) {
+      if (r.spacing != L) continue;
+      Box b = grown(r.box, (geo.wall_layers + 1) * L);
+      if (r.body >= 0) {  // it moves with its body: anywhere up and down the tank
+        b.min[v] = geo.tank.min[v] - geo.wall_layers * L;
+        b.max[v] = geo.tank.max[v] + geo.headroom;
+      }
+      regions.push_back(b);
+    }
     Box shell = grown(geo.tank, geo.wall_layers * L);  // the tank and its wall layers; the top is open
     shell.max[v] = geo.tank.max[v];
     for (const Box& r : regions) {
@@ -193,6 +204,9 @@ CellGrid case_cell_grid(const CaseParams& p) {
   CellGrid g;
   g.dim = p.dim;
   g.h = p.kernel.re_lap * p.coarsest();  // largest pair radius: halo of one cell is enough
+  // Adaptive resolution: cells of a whole number of coarsest spacings, so that every merge bin
+  // (a cube of the lattice of 2L, refinement.hpp) lies inside one cell, on one rank.
+  if (p.resolution.refinement.active()) g.h = std::ceil(p.kernel.re_lap - 1e-9) * p.coarsest();
   const double pad = (geo.wall_layers + 1) * p.coarsest();
   for (int d = 0; d < p.dim; ++d) {
     // Along a periodic axis the pad holds the image ghosts, within a pair radius of the faces.
@@ -255,7 +269,7 @@ Particles generate_particles(const CaseParams& p, const ParticleFilter& store) {
   for (const auto& lat : lattices)
     for (const auto& body : p.bodies.list)
       append_body_particles(body, p.dim, p.geometry.tank.min, lat.L, p.geometry.wall_layers, region, P, next_id,
-                            [&](const Vec3& x) { return lat.owns(x); }, store);
+                            [&](const Vec3& x) { return lat.owns(x, true); }, store);
   P.n_owned = P.size_all();
   return P;
 }

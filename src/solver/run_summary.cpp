@@ -45,6 +45,16 @@ void Simulation::summary(int status) {
   const auto coll = all_reduce(comm_, std::vector<double>{double(collision_count_), collision_energy_.total,
                                                           collision_energy_.solid},
                                MPI_DOUBLE, MPI_SUM);
+  const RefinementCounts& rc = adaptive_.counts();
+  const auto refined = all_reduce(comm_, std::vector<double>{double(rc.splits), double(rc.merges), double(rc.postponed),
+                                                             rc.energy_lost, rc.momentum_change[0],
+                                                             rc.momentum_change[1], rc.momentum_change[2],
+                                                             double(rc.born), rc.born_sum, double(rc.reference),
+                                                             rc.reference_sum},
+                                  MPI_DOUBLE, MPI_SUM);
+  const double born_max = all_reduce(comm_, std::vector<double>{rc.born_max}, MPI_DOUBLE, MPI_MAX)[0];
+  const std::map<double, long long> by_size =
+      adaptive_.active() ? fluid_count_by_size(comm_, P_) : std::map<double, long long>();  // collective
   const PhaseTimers::Spread phases = timers_.spread(comm_);
   if (rank_ != 0) return;
 
@@ -61,6 +71,13 @@ void Simulation::summary(int status) {
     log_ << "neighbour search: " << nb[0] / nb[2] << " neighbours, " << nb[1] / nb[2]
          << " candidates visited per particle\n";
   if (images > 0) log_ << "periodic images of the last step: " << images << " (all ranks)\n";
+  if (adaptive_.active()) {
+    log_ << "refinement: " << static_cast<long long>(refined[0]) << " splits, " << static_cast<long long>(refined[1])
+         << " merges (kinetic energy " << (refined[3] > 0 ? -refined[3] : 0.0) << unit << "), " << static_cast<long long>(refined[2])
+         << " split-steps waiting for room; fluid by size now:";
+    for (auto it = by_size.rbegin(); it != by_size.rend(); ++it) log_ << " " << it->first << " m: " << it->second;
+    log_ << "\n";
+  }
   const double rate = wall > 0 ? double(n) * steps_run / wall / nranks_ : 0;
   const double iterations = step_ > 0 ? double(ppe_iterations_) / step_ : 0.0;
   const double b_per = n > 0 ? rss_sum[0] * 1024 / n : 0.0, b_above = n > 0 ? rss_sum[1] * 1024 / n : 0.0;
@@ -130,6 +147,28 @@ void Simulation::summary(int status) {
                           .add("corrected", static_cast<long long>(coll[0]))
                           .add("kinetic_energy_change", coll[1])
                           .add("solid_contacts_energy", coll[2]));
+  if (adaptive_.active()) {
+    std::vector<double> sizes, counts;
+    for (auto it = by_size.rbegin(); it != by_size.rend(); ++it) {
+      sizes.push_back(it->first);
+      counts.push_back(static_cast<double>(it->second));
+    }
+    j.add("refinement", JsonObject()
+                            .add("regions", static_cast<long long>(adaptive_.regions().size()))
+                            .add("splits", static_cast<long long>(refined[0]))
+                            .add("merges", static_cast<long long>(refined[1]))
+                            .add("postponed", static_cast<long long>(refined[2]))
+                            .add("merge_energy_change", -refined[3])
+                            .add("momentum_change", std::vector<double>(refined.begin() + 4, refined.begin() + 7))
+                            .add("new_pressure_deviation",
+                                 JsonObject()
+                                     .add("children", static_cast<long long>(refined[7]))
+                                     .add("mean_pa", refined[7] > 0 ? refined[8] / refined[7] : 0.0)
+                                     .add("max_pa", born_max)
+                                     .add("all_interior_mean_pa", refined[9] > 0 ? refined[10] / refined[9] : 0.0))
+                            .add("fluid_sizes", sizes)
+                            .add("fluid_counts", counts));
+  }
   j.add("wall_guard", guard).add("field_files", static_cast<long long>(series_.count()));
   try {
     write_text_file(p_.output.dir + "/summary.json", j.str() + "\n");

@@ -34,7 +34,7 @@ double peak_rss_kb() {
 Simulation::Simulation(MPI_Comm comm, const CaseParams& p, std::ostream& log)
     : comm_(comm), p_(p), log_(log), model_(p.dim, p.fluid, p.kernel, p.gradient, p.free_surface),
       ppe_(comm, p.ppe, p.free_surface.hydrostatic_pressure, p.geometry.periodic.any()), series_(p.output.dir),
-      probes_(p.series.probes), gauges_(p.series.gauges, p), bodies_(p.bodies.list, p.dim, p.bodies.force_method) {
+      probes_(p.series.probes), gauges_(p.series.gauges, p), bodies_(p.bodies.list, p.dim, p.bodies.force_method), adaptive_(p) {
   MPI_Comm_rank(comm_, &rank_);
   MPI_Comm_size(comm_, &nranks_);
   // Start-up ends here: MPI, PETSc, hypre (loaded by the options check, preflight.hpp) and HDF5 are
@@ -74,6 +74,27 @@ void Simulation::rebuild_halo() {
   halo_.build(*part_, P_);
 }
 
+bool Simulation::refine() {
+  ScopedPhase s(timers_, kRefinement);
+  adaptive_.follow(bodies_);
+  if (!adaptive_.pass(comm_, P_, search_grid_, part_->grid())) return false;
+  migrate(*part_, p_.geometry.periodic, P_, step_);  // children may lie in a neighbour's cell
+  rebuild_halo();
+  return true;
+}
+
+std::string Simulation::refinement_progress() {
+  if (!adaptive_.active()) return "";
+  const std::map<double, long long> by_size = fluid_count_by_size(comm_, P_);
+  std::string s = "  fluid by size";
+  char part[64];
+  for (auto it = by_size.rbegin(); it != by_size.rend(); ++it) {
+    std::snprintf(part, sizeof part, " %g:%lld", it->first, it->second);
+    s += part;
+  }
+  return s;
+}
+
 void Simulation::initial_state(const CellGrid& grid) {
   // Particles of the case geometry, METIS partition, halo, PND, initial pressure and dt.
   // Two passes over the generated particles, so that no rank holds them all: the first
@@ -94,6 +115,10 @@ void Simulation::initial_state(const CellGrid& grid) {
   timers_.enter(kHalo);
   rebuild_halo();
   timers_.enter(kOther);
+  // Refinement regions: the fluid takes their spacing before the first step, one level a pass.
+  if (adaptive_.active())
+    for (std::size_t pass = 0; pass < p.levels().size() && refine(); ++pass) {
+    }
   refresh_neighbors();
   number_density(model_, P_, nl_, P_.number_density);
   if (p.initial.hydrostatic) initial_hydrostatic_pressure();
@@ -273,6 +298,10 @@ void Simulation::advance() {
     if (p_.ppe.walls_unknown) extrapolate_dummy_pressure(model_, P, nl_);
     else extrapolate_solid_pressure(model_, P, nl_);
   }
+  if (adaptive_.active()) {
+    ScopedPhase s(timers_, kRefinement);
+    adaptive_.measure_new_pressures(model_, P, nl_);  // the children of the last pass, in their first PPE
+  }
   {
     ScopedPhase s(timers_, kHalo);
     halo_.gather(P.pressure);
@@ -311,6 +340,8 @@ void Simulation::advance() {
   migrate(*part_, p_.geometry.periodic, P, step_);
   rebuild_halo();
   if (balancer_->after_step(*part_, P, step_, t_, log_)) rebuild_halo();
+  // 7. Adaptive resolution: splits and merges where the regions ask (refinement.hpp).
+  if (adaptive_.active()) refine();
 }
 
 void Simulation::write_output() {
@@ -338,16 +369,17 @@ void Simulation::progress(bool force) {
   if (!due) return;
   last_progress_ = now;
   const long long n = global_count();
+  const std::string refinement = refinement_progress();  // collective
   if (rank_ != 0) return;
   const double wall = now - wall_start_;
   const double run = t_ - first_time_;  // simulated by this process (after a restart: since it)
   const double eta = run > 0 ? wall / run * std::max(0.0, p_.time.end - t_) : 0;
-  char line[256];
+  char line[512];
   std::snprintf(line, sizeof line,
                 "step %7ld  t %.5f s  dt %.3e s  particles %lld  imbalance %.3f  PPE %3d it (res %.2e, %lld rows)  "
-                "wall %.1f s  ETA %.1f s\n",
+                "wall %.1f s  ETA %.1f s%s\n",
                 step_, t_, dt_, n, balancer_->imbalance(), static_cast<int>(ppe_stats_.iterations),
-                static_cast<double>(ppe_stats_.residual), static_cast<long long>(ppe_stats_.rows), wall, eta);
+                static_cast<double>(ppe_stats_.residual), static_cast<long long>(ppe_stats_.rows), wall, eta, refinement.c_str());
   log_ << line << std::flush;
 }
 

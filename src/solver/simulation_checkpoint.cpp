@@ -22,6 +22,7 @@ RunState Simulation::run_state() const {
   for (const BodyState& b : bodies_.state())
     for (const Vec3* v : {&b.centre, &b.velocity, &b.force}) r.bodies.insert(r.bodies.end(), v->data(), v->data() + 3);
   r.balance = balancer_->history();
+  r.next_id = adaptive_.active() ? adaptive_.next_id() : -1;
   return r;
 }
 
@@ -58,6 +59,7 @@ std::vector<double> Simulation::restore(const CellGrid& grid) {
   dt_start_ = r.dt_start;
   ppe_iterations_ = r.ppe_iterations;
   last_out_step_ = r.last_output_step;
+  if (adaptive_.active() && r.next_id >= 0) adaptive_.set_next_id(r.next_id);  // else: the largest id + 1
   series_.resume(comm_, c.info.fields);  // fields.xmf from the outputs before the checkpoint
   // Bodies: the id -> body map from the case geometry (ids are stable), the state from the
   // checkpoint (inspect_checkpoint checked its size).

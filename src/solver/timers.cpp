@@ -7,13 +7,14 @@
 namespace mrmps {
 
 const char* phase_name(Phase p) {
-  static const char* names[] = {"Neighbour search", "Halo and migration", "Operators", "PPE assembly",
-                                "PPE solve",        "Output",             "Other"};
+  static const char* names[] = {"Neighbour search", "Halo and migration", "Operators", "Refinement",
+                                "PPE assembly",     "PPE solve",          "Output",    "Other"};
   return names[p];
 }
 
 const char* phase_key(Phase p) {
-  static const char* keys[] = {"neighbours", "halo", "operators", "ppe_assembly", "ppe_solve", "output", "other"};
+  static const char* keys[] = {"neighbours", "halo",      "operators", "refinement",
+                                "ppe_assembly", "ppe_solve", "output",    "other"};
   return keys[p];
 }
 

@@ -21,6 +21,9 @@ KernelSettings read_kernel(Config& c, int dim);
 GeometrySettings read_geometry(Config& c, int dim, double spacing);
 /// particles.spacing and resolution.zones, checked against the tank (method notes 6).
 ResolutionSettings read_resolution(Config& c, int dim, double spacing, const GeometrySettings& g);
+/// resolution.refinement[] (boxes, or boxes around bodies), merge_margin and split_clearance,
+/// after the bodies (a region may follow one); the levels checked as particles.spacing x 2^k.
+void read_refinement(Config& c, int dim, ResolutionSettings& r, const BodiesSettings& bodies);
 /// The periodic axes against the radii and the obstacles (after the kernel and the zones).
 void check_periodic(Config& c, int dim, const GeometrySettings& g, const KernelSettings& k,
                     const ResolutionSettings& r);

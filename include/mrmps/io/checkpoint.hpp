@@ -26,6 +26,7 @@ struct RunState {
   long last_output_step = -1;    ///< step of the last field output
   std::vector<double> bodies;    ///< per body: centre, velocity, force (9 numbers; attribute body_state)
   std::vector<double> balance;   ///< LoadBalancer::history() (attribute balance_state; empty: none saved)
+  long long next_id = -1;        ///< id of the next particle a split makes (attribute next_id; -1: no refinement)
 };
 
 /// The header of a checkpoint: what a restart needs to check and to prepare OUTDIR.

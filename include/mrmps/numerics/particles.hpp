@@ -140,6 +140,12 @@ struct Particles {
       in += sizeof(v[i]);
     });
   }
+  /// Append a copy of particle i of `other` (its state) to the end.
+  void push_copy_from(const Particles& other, std::size_t i) {
+    std::vector<char> buf(state_bytes());
+    other.pack_state(i, buf.data());
+    push_state(buf.data());
+  }
   /// Append a copy of particle i (its state) to the end.
   void push_copy(std::size_t i) {
     const std::size_t k = size_all();

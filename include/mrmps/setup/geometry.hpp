@@ -3,12 +3,14 @@
 /// The case's geometry (tank, fluid boxes, obstacles, periodic axes, resolution zones) and
 /// the initial particles generated from it: a tank with wall layers, obstacles, fluid boxes
 /// and bodies, one lattice per resolution level.
+#include <algorithm>
 #include <string>
 #include <vector>
 
 #include "mrmps/numerics/box.hpp"
 #include "mrmps/numerics/cell_grid.hpp"
 #include "mrmps/numerics/particles.hpp"
+#include "mrmps/numerics/refinement.hpp"
 
 namespace mrmps {
 
@@ -35,13 +37,21 @@ struct Zone {
 struct ResolutionSettings {
   double spacing = 0;            ///< particles.spacing: l0 outside every zone (required)
   std::vector<Zone> zones;       ///< resolution.zones[] {min, max, spacing}: the first that contains a point wins
-  /// Particle size L at a point: the spacing of the first zone containing x, else particles.spacing.
+  RefinementSettings refinement; ///< resolution.refinement[], merge_margin, split_clearance (refinement.hpp)
+  /// Initial fluid particle size L at a point: the spacing of the first zone containing x,
+  /// else particles.spacing.
   double spacing_at(const Vec3& x) const {
     for (const auto& z : zones)
       if (z.box.contains(x)) return z.spacing;
     return spacing;
   }
-  /// The distinct particle sizes (resolution levels), finest first.
+  /// Size of the walls and bodies at a point: the finer of spacing_at(x) and the refinement
+  /// regions' target there at t = 0 (a solid does not split, so it starts at the finest size
+  /// the fluid beside it will take).
+  double solid_spacing_at(const Vec3& x) const {
+    return std::min(spacing_at(x), target_spacing(refinement.regions, x, spacing_at(x)));
+  }
+  /// The distinct particle sizes (resolution levels: zones and refinement regions), finest first.
   std::vector<double> levels() const;
   double finest() const { return levels().front(); }
   double coarsest() const { return levels().back(); }

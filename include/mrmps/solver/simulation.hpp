@@ -19,6 +19,7 @@
 #include "mrmps/parallel/balance.hpp"
 #include "mrmps/parallel/halo.hpp"
 #include "mrmps/parallel/partition.hpp"
+#include "mrmps/solver/adaptive_resolution.hpp"
 #include "mrmps/solver/gauges.hpp"
 #include "mrmps/solver/ppe.hpp"
 #include "mrmps/solver/probes.hpp"
@@ -59,6 +60,7 @@ class Simulation {
   long long global_count() const;
   /// Particles by kind over all ranks (collective): fluid, wall layer, dummy.
   std::array<long long, 3> kind_counts() const;
+  const AdaptiveResolution& adaptive() const { return adaptive_; }
   /// True when run() stopped on a signal (a checkpoint was written).
   bool interrupted() const { return interrupted_; }
 
@@ -76,6 +78,11 @@ class Simulation {
   void refresh_neighbors(bool for_step = false);  ///< for_step: the lists a time step reads (dummies: fluid only)
   /// Sort the owned particles by cell of the neighbour-search grid and rebuild the halo.
   void rebuild_halo();
+  /// Adaptive resolution: one pass of splits and merges (adaptive_resolution.hpp), then the
+  /// migration and halo of the changed particles. Returns true when a particle changed.
+  bool refine();
+  /// The refinement part of the progress line ("" without refinement regions; collective).
+  std::string refinement_progress();
   void write_output();
   void progress(bool force);
   void summary(int status);
@@ -108,6 +115,7 @@ class Simulation {
   ProbeSet probes_;
   GaugeSet gauges_;
   RigidBodies bodies_;
+  AdaptiveResolution adaptive_;
   std::unique_ptr<SeriesWriter> writer_;
   std::vector<Vec3> work3_;
   std::vector<double> work1_;

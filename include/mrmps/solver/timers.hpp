@@ -11,9 +11,12 @@ namespace mrmps {
 
 /// The phases of a step: the neighbour search; halo exchanges, migration and the cell sort;
 /// the particle operators (PND, free surface, viscosity, divergence, pressure gradient,
-/// collisions, wall pressures); the PPE's assembly and solve; output; the rest (time step,
-/// bodies, balance checks).
-enum Phase { kNeighborSearch = 0, kHalo, kOperators, kPpeAssembly, kPpeSolve, kOutput, kOther, kPhaseCount };
+/// collisions, wall pressures); adaptive refinement (splits and merges, and the migration and
+/// halo they need); the PPE's assembly and solve; output; the rest (time step, bodies,
+/// balance checks).
+enum Phase {
+  kNeighborSearch = 0, kHalo, kOperators, kRefinement, kPpeAssembly, kPpeSolve, kOutput, kOther, kPhaseCount
+};
 
 /// Phase names as printed in the table and registered as PETSc stages.
 const char* phase_name(Phase p);
