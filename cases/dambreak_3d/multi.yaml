@@ -7,7 +7,7 @@
 # 0.96 m high (open top), and a 0.16 m slice of MARIN's 1 m wide tank, periodic across
 # (geometry.periodic: [y], no side walls): the probes sit on the centre line of a wide tank,
 # where the flow is two-dimensional in the mean, and side walls at 0.16 m cost the run-up to
-# P2 (docs/validation.md, "Periodic sides"). The walled slice of sessions 2-8 is
+# P2 (docs/validation.md, "Periodic sides"). The walled slice (tank side walls at 0.16 m) is
 # `geometry.periodic=[]` on the command line.
 # Zones (first match wins; faces on the 0.04 lattice):
 #   fine 0.01: the lower front of the column (x 0.64-1.2, z < 0.16), where the surge front

@@ -2,7 +2,7 @@
 # multi.yaml (read its header: tank, probes, periodic slice, zones) with one more fine zone:
 # the column's front strip x 0.96-1.2 m over its whole height at 0.01 m. The water that runs
 # up the far wall past P2 starts there, at every height of the column (particle ids traced
-# back from P2 at tau 4.7-5.7; docs/validation.md, "Session 13: P2 and the zones"). In
+# back from P2 at tau 4.7-5.7; docs/validation.md, "P2 and the zones"). In
 # multi.yaml most of that strip is 0.02 or 0.04 m.
 #   scripts/validate_dambreak_3d cases/dambreak_3d/multi_front.yaml --np 2
 dimension: 3

@@ -15,7 +15,7 @@ particles:
   spacing: 0.01
 geometry:
   tank: {min: [0.0, 0.0], max: [3.22, 1.0]}
-  headroom: 1.92   # the run-up jet on the far wall throws droplets above 1.9 m (session 10)
+  headroom: 1.92   # the run-up jet on the far wall throws droplets above 1.9 m
   fluid:
     - {min: [0.0, 0.0], max: [1.2, 0.6]}
 probes:

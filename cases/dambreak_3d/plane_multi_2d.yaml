@@ -20,7 +20,7 @@ resolution:
     - {min: [0.0, 0.0], max: [3.2, 0.24], spacing: 0.02}
 geometry:
   tank: {min: [0.0, 0.0], max: [3.2, 0.96]}
-  headroom: 1.92   # the run-up jet on the far wall throws droplets above 1.9 m (session 10)
+  headroom: 1.92   # the run-up jet on the far wall throws droplets above 1.9 m
   fluid:
     - {min: [0.0, 0.0], max: [1.2, 0.6]}
 probes:

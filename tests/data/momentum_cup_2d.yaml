@@ -1,4 +1,4 @@
-# Momentum balance of a closed run (issue 4, docs/numerics.md "Rigid bodies"): water in a
+# Momentum balance of a closed run (docs/numerics.md, "Momentum"): water in a
 # cup made of three fixed boxes (their reactions are reported in series.h5, the tank walls'
 # are not), a free box floating in it, the tank walls 0.05 m away. Eq 5's symmetric gradient
 # with body_force.method: reaction, no collisions, no wall guard, no viscosity: fluid + free
