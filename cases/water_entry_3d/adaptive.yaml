@@ -7,7 +7,9 @@
 # resolution"). multi.yaml keeps a fixed fine box x 0.40-0.60, z 0.20-0.92 instead.
 # Regions (the finest containing a point wins):
 #   fine 0.005:   the box around the cylinder, moving with it;
-#   medium 0.01:  x 0.20-0.80, z 0.12-0.92 (multi.yaml's medium zone);
+#   medium 0.01:  x 0.20-0.80 from the floor up (multi.yaml's medium zone, extended to the floor:
+#                 fine water pushed below the cylinder's region then meets a 0.01 m floor, not
+#                 a 0.02 m one; with a 0.02 m floor it blew up at 0.434 s, docs/validation.md);
 #   coarse 0.02:  the rest.
 #   scripts/validate_water_entry cases/water_entry_3d/adaptive.yaml --np 2
 dimension: 3
@@ -20,7 +22,7 @@ particles:
 resolution:
   refinement:
     - {body: cylinder, margin: 0.05, spacing: 0.005}
-    - {min: [0.20, 0.0, 0.12], max: [0.80, 0.12, 0.92], spacing: 0.01}
+    - {min: [0.20, 0.0, 0.0], max: [0.80, 0.12, 0.92], spacing: 0.01}
 geometry:
   tank: {min: [0.0, 0.0, 0.0], max: [1.0, 0.12, 0.6]}
   fluid:
