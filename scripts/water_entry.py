@@ -34,6 +34,24 @@ def curve(vdir, which):
     return d[np.argsort(d[:, 0])]
 
 
+def band_check(depth, tau, sph, bem):
+    """Distance of the depth from the band between the SPH and BEM curves, where both are
+    defined: the largest (in D) up to a depth of 1 D, and the largest relative to the nearer
+    band edge from 1 D to 2 D. None when the run has no sample on both curves."""
+    lo_t, hi_t = max(sph[0, 0], bem[0, 0]), min(sph[-1, 0], bem[-1, 0])
+    sel = (tau >= lo_t) & (tau <= hi_t) & (depth <= 2.0)
+    if not sel.any():
+        return None
+    a, b = np.interp(tau[sel], sph[:, 0], sph[:, 1]), np.interp(tau[sel], bem[:, 0], bem[:, 1])
+    lo, hi, d = np.minimum(a, b), np.maximum(a, b), depth[sel]
+    out = np.maximum(lo - d, 0.0) + np.maximum(d - hi, 0.0)
+    edge = np.where(d < lo, lo, hi)
+    shallow, deep = d <= 1.0, d > 1.0
+    return {"to_1D": float(out[shallow].max()) if shallow.any() else 0.0,
+            "to_2D": float((out[deep] / edge[deep]).max()) if deep.any() else 0.0,
+            "deepest": float(d.max())}
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("outdir")
@@ -112,6 +130,11 @@ def main():
             lines.append(f"\nagainst {which} from 0.25 to 1 diameter: largest difference "
                          f"{100 * np.max(np.abs(depth[sel] / ref - 1)):.1f}%, mean {100 * np.mean(depth[sel] / ref - 1):+.1f}% "
                          f"({sel.sum()} samples)")
+    band = band_check(depth[after], tau[after], curve(a.validation, "SPH"), curve(a.validation, "BEM"))
+    if band:
+        result["band"] = band
+        lines.append(f"\noutside the SPH-BEM band: up to 1 D at most {band['to_1D']:.3f} D (target 0.1 D), "
+                     f"from 1 D to {band['deepest']:.2f} D at most {100 * band['to_2D']:.1f}% (target 10% until 2 D)")
     if np.isfinite(errs).any():
         lines.append(f"\nlargest depth error up to one diameter: {100 * np.nanmax(np.abs(errs)):.1f}% "
                      f"({np.isfinite(errs).sum()} points)")
