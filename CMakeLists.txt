@@ -39,7 +39,7 @@ find_library(METIS_LIBRARY metis REQUIRED)
 
 # The layers, each a library of its own (README, "Layout"):
 #   numerics  kernel, particles, cells, neighbour search, operators, free surface, collision,
-#             refinement (splitting and merging): Eigen only
+#             refinement (splitting and merging), shifting: Eigen only
 #   setup     the case's geometry and bodies, and the initial particles
 #   case      reading case files (yaml-cpp) into the settings structs
 #   parallel  partition (METIS), migration, halo, load balance (MPI)
@@ -54,6 +54,7 @@ add_library(mrmps_numerics STATIC
   src/numerics/free_surface.cpp
   src/numerics/collision.cpp
   src/numerics/refinement.cpp
+  src/numerics/shifting.cpp
 )
 target_include_directories(mrmps_numerics PUBLIC include)
 target_link_libraries(mrmps_numerics PUBLIC Eigen3::Eigen)

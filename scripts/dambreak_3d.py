@@ -32,6 +32,30 @@ from mrmps_post.signals import peak, running_mean
 SMOOTH = 0.010  # s: running mean for the smoothed peaks
 ARRIVAL = 0.05  # P / (rho g H) that marks the arrival of the water at a probe
 SNAPSHOTS = (0.50, 0.76)  # s: the side views
+IMPACT_LEVEL = 0.3  # P / (rho g H): the first rise of P1 above it times the first impact
+IMPACT_WINDOW = (2.4, 3.2)  # tau: the first impact at P1 in the experiment
+
+
+def first_impact(tau, p, te, pe):
+    """P1's first impact: the first tau where p exceeds IMPACT_LEVEL, and the largest p over
+    IMPACT_WINDOW, each beside the experiment's (te, pe); None where a signal never rises."""
+    def rise(t, v):
+        up = np.nonzero(v > IMPACT_LEVEL)[0]
+        return float(t[up[0]]) if len(up) else None
+
+    def window_max(t, v):
+        w = (t >= IMPACT_WINDOW[0]) & (t <= IMPACT_WINDOW[1])
+        return float(v[w].max()) if w.any() else None
+
+    return {"rise": rise(tau, p), "rise_exp": rise(te, pe), "peak": window_max(tau, p),
+            "peak_exp": window_max(te, pe)}
+
+
+def impact_line(label, imp):
+    """A line of the first-impact table (P1)."""
+    rise = "never" if imp["rise"] is None else f"{imp['rise']:.2f} ({imp['rise'] - imp['rise_exp']:+.2f})"
+    peak = "–" if imp["peak"] is None else f"{imp['peak']:.3f} ({100 * (imp['peak'] / imp['peak_exp'] - 1):+.1f}%)"
+    return f"| {label} | {imp['rise_exp']:.2f} | {rise} | {imp['peak_exp']:.3f} | {peak} |"
 
 
 def probe_result(outdir, name, exp, scale_t, scale_p):
@@ -125,6 +149,8 @@ def main():
         ax.legend(fontsize=7 if several else 8)
         ax.grid(alpha=0.3)
         rows += [table_row(f"{label} " if several else "", name, exp, r) for r, label in zip(results, run_name)]
+        if name == "P1":
+            impacts = [(label, first_impact(r["tau"], r["mean_series"], *exp)) for r, label in zip(results, run_name)]
         summary += ensemble_rows(name, exp, results)
     axes[-1].set_xlabel("t sqrt(g / H)")
     title = f"{len(a.outdirs)} runs" if several else run_name[0]
@@ -144,6 +170,9 @@ def main():
         fig.colorbar(pc, ax=axes, label="pressure (Pa)", shrink=0.8)
         fig.savefig(prefix + "_snapshots.png", dpi=130)
         plt.close(fig)
+    rows += ["", f"| P1 first impact | exp. first rise above {IMPACT_LEVEL} rho g H (tau) | sim. (difference) | "
+             f"exp. largest P over tau {IMPACT_WINDOW[0]}-{IMPACT_WINDOW[1]} | sim. 10 ms mean (error) |",
+             "|---|---|---|---|---|"] + [impact_line(label, imp) for label, imp in impacts]
     if summary:
         rows += ["", "| probe | over the runs | mean | standard deviation | range | runs |",
                  "|---|---|---|---|---|---|"] + summary

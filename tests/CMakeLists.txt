@@ -20,7 +20,7 @@ set(MPIRUN_PRE ${MPIEXEC_PREFLAGS} --oversubscribe --bind-to none)
 # (Eigen), which shows it stands on its own; unit_tests covers case reading, geometry, the
 # serial parts of balance and run control, and the docs' case reference.
 add_executable(unit_numerics test_particles.cpp test_operators.cpp test_free_surface.cpp test_collision.cpp
-               test_multires.cpp test_neighbor_search.cpp test_refinement.cpp)
+               test_multires.cpp test_neighbor_search.cpp test_refinement.cpp test_shifting.cpp)
 target_link_libraries(unit_numerics PRIVATE mrmps_numerics GTest::gtest_main)
 add_test(NAME unit_numerics COMMAND unit_numerics)
 add_executable(unit_tests test_case_config.cpp test_case_reference.cpp test_geometry.cpp test_balance.cpp
@@ -211,15 +211,30 @@ endforeach()
 set(SERIES_OVERRIDES "probes=[{name: P1, position: [0.584, 0.012]}, {name: P2, position: [0.0, 0.1]}]"
     "gauges=[{name: H1, position: [0.05]}, {name: H2, position: [0.16]}]"
     "bodies=[{name: B, min: [0.06, 0.12], max: [0.10, 0.16], density: 1000, motion: fixed}]")
-foreach(np 1 2 4)
-  mrmps_run(run_invariance_np_${np} ${np} dambreak_2d.yaml particles.spacing=0.004 time.max_steps=30
-            output.interval=0 output.every_steps=30 -pressure_ksp_rtol 1e-10 ${SERIES_OVERRIDES})
-endforeach()
-foreach(np 2 4)
-  mrmps_check(check_invariance_np_${np} "run_invariance_np_1;run_invariance_np_${np}"
-              ${CMAKE_CURRENT_SOURCE_DIR}/compare_fields.py ${RUNS}/run_invariance_np_1 ${RUNS}/run_invariance_np_${np}
-              --rtol 1e-6)
-endforeach()
+# run_NAME_np_{1,2,4} of `case` with the keys that follow; check_NAME_np_{2,4}: fields (and
+# series) by particle id against np 1, to 1e-6.
+function(mrmps_rank_invariance name case)
+  foreach(np 1 2 4)
+    mrmps_run(run_${name}_np_${np} ${np} ${case} ${ARGN})
+  endforeach()
+  foreach(np 2 4)
+    mrmps_check(check_${name}_np_${np} "run_${name}_np_1;run_${name}_np_${np}"
+                ${CMAKE_CURRENT_SOURCE_DIR}/compare_fields.py ${RUNS}/run_${name}_np_1 ${RUNS}/run_${name}_np_${np}
+                --rtol 1e-6)
+  endforeach()
+endfunction()
+mrmps_rank_invariance(invariance dambreak_2d.yaml particles.spacing=0.004 time.max_steps=30
+                      output.interval=0 output.every_steps=30 -pressure_ksp_rtol 1e-10 ${SERIES_OVERRIDES})
+
+# Particle shifting (shifting.enabled, docs/numerics.md "Particle shifting"): the tank stays at
+# rest with the same tolerances, and the displacements do not depend on the rank count (they
+# read the neighbours' surface flags through the halo). 100 steps of the dam break, where the
+# front and the collapse shift particles every step.
+mrmps_run(run_hydrostatic_2d_shifting 2 hydrostatic_2d.yaml shifting.enabled=true)
+mrmps_check(check_hydrostatic_2d_shifting run_hydrostatic_2d_shifting ${CMAKE_CURRENT_SOURCE_DIR}/check_hydrostatic.py
+            ${RUNS}/run_hydrostatic_2d_shifting --depth 0.3 --time 1.0)
+mrmps_rank_invariance(shifting dambreak_2d.yaml particles.spacing=0.004 time.max_steps=100
+                      output.interval=0 output.every_steps=100 -pressure_ksp_rtol 1e-10 shifting.enabled=true)
 
 # Multi-resolution: one code path. A zone with the background spacing (half the tank) must
 # give the uniform run exactly (same particles, same sums, bitwise).
@@ -229,15 +244,8 @@ mrmps_run(run_equal_size_zone 1 dambreak_2d.yaml particles.spacing=0.004 time.ma
 mrmps_check(check_equal_size_zone "run_invariance_np_1;run_equal_size_zone"
             ${CMAKE_CURRENT_SOURCE_DIR}/compare_fields.py ${RUNS}/run_invariance_np_1 ${RUNS}/run_equal_size_zone --rtol 0)
 # Rank invariance with interface pairs across rank boundaries: three levels, np 1, 2, 4.
-foreach(np 1 2 4)
-  mrmps_run(run_multires_invariance_np_${np} ${np} dambreak_obstacle_2d/multi.yaml time.max_steps=30
-            output.interval=0 output.every_steps=30 -pressure_ksp_rtol 1e-10)
-endforeach()
-foreach(np 2 4)
-  mrmps_check(check_multires_invariance_np_${np} "run_multires_invariance_np_1;run_multires_invariance_np_${np}"
-              ${CMAKE_CURRENT_SOURCE_DIR}/compare_fields.py ${RUNS}/run_multires_invariance_np_1
-              ${RUNS}/run_multires_invariance_np_${np} --rtol 1e-6)
-endforeach()
+mrmps_rank_invariance(multires_invariance dambreak_obstacle_2d/multi.yaml time.max_steps=30
+                      output.interval=0 output.every_steps=30 -pressure_ksp_rtol 1e-10)
 # Periodic axis (geometry.periodic: [y], image ghosts, columnar partition): a y-uniform 3D dam
 # break stays y-uniform (every line of particles along y keeps one x and z, to 1e-6 spacings,
 # and no velocity along y; without images the particles at the faces miss neighbours and the
@@ -549,5 +557,5 @@ function(mrmps_label label regex)
   endforeach()
 endfunction()
 mrmps_label(validation "hydrostatic|dambreak_2d_(front|energy|shape)|^run_dambreak_2d$|probes_2d|gauges_3d|body_(fall|fixed|neutral)|momentum_cup|periodic_(uniform|narrow)")
-mrmps_label(mpi "invariance|balance_(metis|skewed|fields)|periodic_np_|restart_np_1")
+mrmps_label(mpi "invariance|shifting_np_|balance_(metis|skewed|fields)|periodic_np_|restart_np_1")
 mrmps_label(integration ".")

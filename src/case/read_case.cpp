@@ -1,6 +1,6 @@
 /// @file read_case.cpp
 /// read_case and the readers of the model's and the solver's sections (fluid, kernel,
-/// gradient, free surface, PPE, collision, time, output, checkpoint, balance). The geometry,
+/// gradient, free surface, PPE, collision, shifting, time, output, checkpoint, balance). The geometry,
 /// the resolution and the series have readers of their own (read_geometry.cpp, read_series.cpp).
 #include "mrmps/case/read_case.hpp"
 
@@ -99,6 +99,17 @@ CollisionSettings read_collision(Config& c) {
   return s;
 }
 
+ShiftingSettings read_shifting(Config& c) {
+  ShiftingSettings s;
+  s.enabled = c.get_bool("shifting.enabled", s.enabled);
+  s.coefficient = c.get_double("shifting.coefficient", s.coefficient);
+  require_positive(c, "shifting.coefficient", s.coefficient);
+  s.limit = c.get_double("shifting.limit", s.limit);
+  if (!(s.limit > 0 && s.limit <= 0.5)) c.fail("shifting.limit", "must lie in (0, 0.5] (a fraction of the particle size)");
+  s.tangential = get_enum(c, "shifting.surface", s.tangential, {{"tangential", true}, {"none", false}});
+  return s;
+}
+
 TimeSettings read_time(Config& c) {
   TimeSettings t;
   t.end = c.require_double("time.end");
@@ -175,6 +186,7 @@ CaseParams read_case(const std::string& file, const std::vector<std::string>& ov
   p.free_surface = read_free_surface(c);
   p.ppe = read_ppe(c, p.kernel);
   p.collision = read_collision(c);
+  p.shifting = read_shifting(c);
   p.time = read_time(c);
   p.output = read_output(c, p.name, p.time);
   p.series = read_series(c, D, p.geometry);

@@ -45,6 +45,9 @@ void Simulation::summary(int status) {
   const auto coll = all_reduce(comm_, std::vector<double>{double(collision_count_), collision_energy_.total,
                                                           collision_energy_.solid},
                                MPI_DOUBLE, MPI_SUM);
+  const auto shifted = all_reduce(comm_, std::vector<double>{double(shift_total_.moved), shift_total_.sum_ratio},
+                                  MPI_DOUBLE, MPI_SUM);
+  const double shift_max = all_reduce(comm_, std::vector<double>{shift_total_.max_ratio}, MPI_DOUBLE, MPI_MAX)[0];
   const RefinementCounts& rc = adaptive_.counts();
   const auto refined = all_reduce(comm_, std::vector<double>{double(rc.splits), double(rc.merges), double(rc.postponed),
                                                              rc.energy_lost, rc.momentum_change[0],
@@ -67,6 +70,9 @@ void Simulation::summary(int status) {
     log_ << "collisions: " << static_cast<long long>(coll[0]) << " fluid particle-steps corrected, kinetic energy "
          << coll[1] << unit << ", of it contacts with solids " << coll[2] << unit
          << " (scripts/energy gives the fluid's total)\n";
+  if (p_.shifting.enabled)
+    log_ << "shifting: " << static_cast<long long>(shifted[0]) << " fluid particle-steps shifted, mean |dr| "
+         << (shifted[0] > 0 ? shifted[1] / shifted[0] : 0.0) << " L, largest " << shift_max << " L\n";
   if (nb[2] > 0)
     log_ << "neighbour search: " << nb[0] / nb[2] << " neighbours, " << nb[1] / nb[2]
          << " candidates visited per particle\n";
@@ -147,6 +153,11 @@ void Simulation::summary(int status) {
                           .add("corrected", static_cast<long long>(coll[0]))
                           .add("kinetic_energy_change", coll[1])
                           .add("solid_contacts_energy", coll[2]));
+  if (p_.shifting.enabled)
+    j.add("shifting", JsonObject()
+                          .add("shifted", static_cast<long long>(shifted[0]))
+                          .add("mean_ratio", shifted[0] > 0 ? shifted[1] / shifted[0] : 0.0)
+                          .add("max_ratio", shift_max));
   if (adaptive_.active()) {
     std::vector<double> sizes, counts;
     for (auto it = by_size.rbegin(); it != by_size.rend(); ++it) {

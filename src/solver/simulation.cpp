@@ -323,10 +323,25 @@ void Simulation::advance() {
     ScopedPhase s(timers_, kOperators);
     collision_count_ += apply_collisions(model_, p_.collision, P, nl_, work3_, &collision_energy_);
   }
+  // Particle shifting (shifting.hpp; not in the paper): displacements from this step's
+  // configuration, added to the advection.
+  if (p_.shifting.enabled) {
+    {
+      ScopedPhase s(timers_, kHalo);
+      halo_.gather(P.free_surface);  // the neighbours' flags say who is near the surface
+    }
+    ScopedPhase s(timers_, kOperators);
+    const ShiftStats st = shifting_displacements(model_, p_.shifting, P, nl_, dt, shift_);
+    shift_total_.moved += st.moved;
+    shift_total_.sum_ratio += st.sum_ratio;
+    shift_total_.max_ratio = std::max(shift_total_.max_ratio, st.max_ratio);
+  }
   {
     ScopedPhase s(timers_, kOperators);
     for (std::size_t i = 0; i < P.n_owned; ++i)
       if (P.kind[i] == kFluid) P.position[i] += dt * P.velocity[i];
+    if (p_.shifting.enabled)
+      for (std::size_t i = 0; i < P.n_owned; ++i) P.position[i] += shift_[i];  // 0 but for the fluid
     wall_guard_count_ += apply_wall_guard(wall_guard_, P);
   }
   // 5. Rigid bodies, Eqs 21-22: force summed over the ranks, vertical motion, particles moved.

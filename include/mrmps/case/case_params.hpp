@@ -10,6 +10,7 @@
 #include "mrmps/errors.hpp"
 #include "mrmps/numerics/collision.hpp"
 #include "mrmps/numerics/model.hpp"
+#include "mrmps/numerics/shifting.hpp"
 #include "mrmps/setup/bodies.hpp"
 #include "mrmps/setup/geometry.hpp"
 #include "mrmps/solver/settings.hpp"
@@ -33,6 +34,7 @@ struct CaseParams {
   FreeSurfaceSettings free_surface;
   PpeSettings ppe;
   CollisionSettings collision;
+  ShiftingSettings shifting;
   TimeSettings time;
   OutputSettings output;
   SeriesSettings series;

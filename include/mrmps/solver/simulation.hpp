@@ -13,6 +13,7 @@
 #include "mrmps/io/fields.hpp"
 #include "mrmps/io/series.hpp"
 #include "mrmps/numerics/collision.hpp"
+#include "mrmps/numerics/shifting.hpp"
 #include "mrmps/numerics/free_surface.hpp"
 #include "mrmps/numerics/neighbor_search.hpp"
 #include "mrmps/numerics/operators.hpp"
@@ -103,6 +104,8 @@ class Simulation {
   long long wall_guard_count_ = 0;
   long long collision_count_ = 0;  ///< fluid particle-steps the collision model corrected (since start or restart)
   CollisionEnergy collision_energy_;  ///< kinetic energy change they made, owned particles (J; J/m in 2D)
+  ShiftStats shift_total_;  ///< particle shifting over the steps run (owned particles; max over steps)
+  std::vector<Vec3> shift_; ///< this step's shifting displacements of the owned particles
   std::unique_ptr<Partition> part_;
   HaloPlan halo_;
   CellGrid search_grid_;

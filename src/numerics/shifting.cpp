@@ -1,0 +1,63 @@
+/// @file shifting.cpp
+/// Particle shifting with the optimised free-surface treatment (shifting.hpp).
+#include "mrmps/numerics/shifting.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "mrmps/numerics/free_surface.hpp"
+
+namespace mrmps {
+
+Vec3 concentration_gradient(const MpsModel& m, const Particles& P, const NeighborList& nl, std::size_t i) {
+  Vec3 g = Vec3::Zero();
+  for_each_neighbor(m, P, nl, i, m.re_factor, [&](int32_t, const Pair& q, double W, double A) {
+    if (q.dist > 0) g += q.r * (W * A / (q.dist * q.dist));
+  });
+  return m.dim / m.at_re.n0 * g;
+}
+
+namespace {
+
+/// Flagged as surface, or a neighbour within the PND radius is.
+bool near_surface(const MpsModel& m, const Particles& P, const NeighborList& nl, std::size_t i) {
+  if (P.free_surface[i]) return true;
+  bool near = false;
+  for_each_neighbor(m, P, nl, i, m.re_factor, [&](int32_t j, const Pair&, double, double) {
+    near = near || (P.kind[j] == kFluid && P.free_surface[j]);
+  });
+  return near;
+}
+
+}  // namespace
+
+ShiftStats shifting_displacements(const MpsModel& m, const ShiftingSettings& s, const Particles& P,
+                                  const NeighborList& nl, double dt, std::vector<Vec3>& dr) {
+  dr.assign(P.n_owned, Vec3::Zero());
+  ShiftStats stats;
+  for (std::size_t i = 0; i < P.n_owned; ++i) {
+    if (P.kind[i] != kFluid) continue;
+    const double L = P.size[i];
+    Vec3 d = -s.coefficient * L * P.velocity[i].norm() * dt * concentration_gradient(m, P, nl, i);
+    if (near_surface(m, P, nl, i)) {
+      if (!s.tangential) continue;
+      const Vec3 F = surface_vector(m, P, nl, i);  // Eq 14: points out of the water
+      const double f = F.norm();
+      if (f > 0) {
+        const Vec3 n = F / f;
+        d -= n * n.dot(d);
+      }
+    }
+    const double ratio = d.norm() / L;
+    if (ratio > s.limit) d *= s.limit / ratio;
+    if (!(ratio > 0)) continue;
+    dr[i] = d;
+    ++stats.moved;
+    const double r = std::min(ratio, s.limit);
+    stats.sum_ratio += r;
+    stats.max_ratio = std::max(stats.max_ratio, r);
+  }
+  return stats;
+}
+
+}  // namespace mrmps
