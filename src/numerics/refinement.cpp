@@ -30,11 +30,33 @@ Box grown(const Box& b, double t) { return Box{b.min - Vec3::Constant(t), b.max 
 /// doubles, both exact in floating point.
 bool same_size(double a, double b) { return a == b; }
 
+/// Particles of size L have a coarser level to merge into: 2L <= particles.spacing.
+bool has_coarser_level(double L, double base) { return 2 * L <= base * (1 + 1e-12); }
+
+/// Sort (size, key, particle) entries by size, key and id, and call f(size, key, members) for
+/// each run of equal size and key (members in id order).
+template <class Key, class F>
+void for_each_run(std::vector<std::tuple<double, Key, std::size_t>>& v, const Particles& P, F f) {
+  std::sort(v.begin(), v.end(), [&](const auto& a, const auto& b) {
+    return std::tie(std::get<0>(a), std::get<1>(a), P.id[std::get<2>(a)]) <
+           std::tie(std::get<0>(b), std::get<1>(b), P.id[std::get<2>(b)]);
+  });
+  std::vector<std::size_t> members;
+  for (std::size_t a = 0; a < v.size();) {
+    std::size_t b = a;
+    members.clear();
+    for (; b < v.size() && std::get<0>(v[b]) == std::get<0>(v[a]) && std::get<1>(v[b]) == std::get<1>(v[a]); ++b)
+      members.push_back(std::get<2>(v[b]));
+    f(std::get<0>(v[a]), std::get<1>(v[a]), members);
+    a = b;
+  }
+}
+
 }  // namespace
 
 bool may_merge(const RefinementSettings& s, const Box& bin, double L, double base) {
   const double coarse = 2 * L;
-  if (coarse > base * (1 + 1e-12)) return false;
+  if (!has_coarser_level(L, base)) return false;
   for (const RefinementRegion& r : s.regions) {
     if (!r.merge && same_size(r.spacing, L)) return false;
     if (r.spacing < coarse && overlaps(bin, grown(r.box, s.merge_margin * coarse))) return false;
@@ -203,49 +225,25 @@ RefinementPlan plan_refinement(const RefinementSettings& s, const Particles& P, 
   // Merge candidates by (size, bin); a bin is judged as a whole.
   std::vector<std::tuple<double, std::array<long, 3>, std::size_t>> by_bin;
   for (std::size_t i = 0; i < P.n_owned; ++i)
-    if (P.kind[i] == kFluid && !candidate[i] && 2 * P.size[i] <= base * (1 + 1e-12))
+    if (P.kind[i] == kFluid && !candidate[i] && has_coarser_level(P.size[i], base))
       by_bin.emplace_back(P.size[i], merge_bin(origin, dim, P.position[i], P.size[i]), i);
-  std::sort(by_bin.begin(), by_bin.end(), [&](const auto& a, const auto& b) {
-    return std::tie(std::get<0>(a), std::get<1>(a), P.id[std::get<2>(a)]) <
-           std::tie(std::get<0>(b), std::get<1>(b), P.id[std::get<2>(b)]);
-  });
   // First the bins: on a lattice their groups are the blocks of the coarser lattice. Then
   // the candidates no bin grouped, by background cell: a group may then span bins, so that a
   // bin boundary strands nobody (a cell boundary still may, and a sparse spray does).
   std::vector<char> grouped(P.n_owned, 0);
   std::vector<std::tuple<double, long, std::size_t>> by_cell;
-  for (std::size_t a = 0; a < by_bin.size();) {
-    std::size_t b = a;
-    while (b < by_bin.size() && std::get<0>(by_bin[b]) == std::get<0>(by_bin[a]) &&
-           std::get<1>(by_bin[b]) == std::get<1>(by_bin[a]))
-      ++b;
-    const double L = std::get<0>(by_bin[a]);
-    if (may_merge(s, merge_bin_box(origin, dim, std::get<1>(by_bin[a]), L), L, base)) {
-      std::vector<std::size_t> members;
-      for (std::size_t k = a; k < b; ++k) members.push_back(std::get<2>(by_bin[k]));
-      for (auto& group : merge_groups(P, members, dim)) {
-        for (std::size_t i : group) grouped[i] = 1;
-        plan.merge.push_back(std::move(group));
-      }
-      for (std::size_t i : members)
-        if (!grouped[i]) by_cell.emplace_back(L, cells.cell_of(P.position[i]), i);
+  for_each_run(by_bin, P, [&](double L, const std::array<long, 3>& bin, const std::vector<std::size_t>& members) {
+    if (!may_merge(s, merge_bin_box(origin, dim, bin, L), L, base)) return;
+    for (auto& group : merge_groups(P, members, dim)) {
+      for (std::size_t i : group) grouped[i] = 1;
+      plan.merge.push_back(std::move(group));
     }
-    a = b;
-  }
-  std::sort(by_cell.begin(), by_cell.end(), [&](const auto& a, const auto& b) {
-    return std::tie(std::get<0>(a), std::get<1>(a), P.id[std::get<2>(a)]) <
-           std::tie(std::get<0>(b), std::get<1>(b), P.id[std::get<2>(b)]);
+    for (std::size_t i : members)
+      if (!grouped[i]) by_cell.emplace_back(L, cells.cell_of(P.position[i]), i);
   });
-  for (std::size_t a = 0; a < by_cell.size();) {
-    std::size_t b = a;
-    while (b < by_cell.size() && std::get<0>(by_cell[b]) == std::get<0>(by_cell[a]) &&
-           std::get<1>(by_cell[b]) == std::get<1>(by_cell[a]))
-      ++b;
-    std::vector<std::size_t> members;
-    for (std::size_t k = a; k < b; ++k) members.push_back(std::get<2>(by_cell[k]));
+  for_each_run(by_cell, P, [&](double, long, const std::vector<std::size_t>& members) {
     for (auto& group : merge_groups(P, members, dim)) plan.merge.push_back(std::move(group));
-    a = b;
-  }
+  });
   return plan;
 }
 

@@ -9,27 +9,26 @@
 
 namespace mrmps {
 
-Vec3 concentration_gradient(const MpsModel& m, const Particles& P, const NeighborList& nl, std::size_t i) {
+namespace {
+
+/// The concentration gradient of i, and in the same pass over its neighbours whether it is
+/// near the surface: flagged itself, or a fluid neighbour within the PND radius is.
+Vec3 gradient_and_surface(const MpsModel& m, const Particles& P, const NeighborList& nl, std::size_t i, bool& near) {
   Vec3 g = Vec3::Zero();
-  for_each_neighbor(m, P, nl, i, m.re_factor, [&](int32_t, const Pair& q, double W, double A) {
+  near = P.free_surface[i];
+  for_each_neighbor(m, P, nl, i, m.re_factor, [&](int32_t j, const Pair& q, double W, double A) {
     if (q.dist > 0) g += q.r * (W * A / (q.dist * q.dist));
+    near = near || (P.kind[j] == kFluid && P.free_surface[j]);
   });
   return m.dim / m.at_re.n0 * g;
 }
 
-namespace {
-
-/// Flagged as surface, or a neighbour within the PND radius is.
-bool near_surface(const MpsModel& m, const Particles& P, const NeighborList& nl, std::size_t i) {
-  if (P.free_surface[i]) return true;
-  bool near = false;
-  for_each_neighbor(m, P, nl, i, m.re_factor, [&](int32_t j, const Pair&, double, double) {
-    near = near || (P.kind[j] == kFluid && P.free_surface[j]);
-  });
-  return near;
-}
-
 }  // namespace
+
+Vec3 concentration_gradient(const MpsModel& m, const Particles& P, const NeighborList& nl, std::size_t i) {
+  bool near = false;
+  return gradient_and_surface(m, P, nl, i, near);
+}
 
 ShiftStats shifting_displacements(const MpsModel& m, const ShiftingSettings& s, const Particles& P,
                                   const NeighborList& nl, double dt, std::vector<Vec3>& dr) {
@@ -38,8 +37,9 @@ ShiftStats shifting_displacements(const MpsModel& m, const ShiftingSettings& s, 
   for (std::size_t i = 0; i < P.n_owned; ++i) {
     if (P.kind[i] != kFluid) continue;
     const double L = P.size[i];
-    Vec3 d = -s.coefficient * L * P.velocity[i].norm() * dt * concentration_gradient(m, P, nl, i);
-    if (near_surface(m, P, nl, i)) {
+    bool near = false;
+    Vec3 d = -s.coefficient * L * P.velocity[i].norm() * dt * gradient_and_surface(m, P, nl, i, near);
+    if (near) {
       if (!s.tangential) continue;
       const Vec3 F = surface_vector(m, P, nl, i);  // Eq 14: points out of the water
       const double f = F.norm();

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "mrmps/parallel/collective.hpp"
+
 namespace mrmps {
 
 AdaptiveResolution::AdaptiveResolution(const CaseParams& p)
@@ -40,29 +42,20 @@ bool AdaptiveResolution::pass(MPI_Comm comm, Particles& P, const CellGrid& grid,
   }
   const RefinementPlan plan = plan_refinement(s_, P, dim_, base_, origin_, grid, cells);
   counts_.postponed += plan.postponed;
-  // Every rank's (splits, merges); then the parents' ids of all splits, in id order: split
-  // k of that order takes the ids next_id + k (2^D - 1) ... whatever the ranks.
-  int nranks = 1;
-  MPI_Comm_size(comm, &nranks);
-  const long long mine[2] = {static_cast<long long>(plan.split.size()), static_cast<long long>(plan.merge.size())};
-  std::vector<long long> all(2 * nranks);
-  MPI_Allgather(mine, 2, MPI_LONG_LONG, all.data(), 2, MPI_LONG_LONG, comm);
-  long long splits = 0, changes = 0;
-  std::vector<int> count(nranks), offset(nranks, 0);
-  for (int r = 0; r < nranks; ++r) {
-    count[r] = static_cast<int>(all[2 * r]);
-    if (r > 0) offset[r] = offset[r - 1] + count[r - 1];
-    splits += all[2 * r];
-    changes += all[2 * r] + all[2 * r + 1];
-  }
+  // The splits and changes of all ranks; then the parents' ids of all splits, in id order:
+  // split k of that order takes the ids next_id + k (2^D - 1) ... whatever the ranks.
+  const long long mine[2] = {static_cast<long long>(plan.split.size()),
+                             static_cast<long long>(plan.split.size() + plan.merge.size())};
+  long long total[2] = {0, 0};
+  MPI_Allreduce(mine, total, 2, MPI_LONG_LONG, MPI_SUM, comm);
+  const long long splits = total[0], changes = total[1];
   if (changes == 0) return false;
   const int64_t per_split = children_per_split(dim_) - 1;
   std::vector<int64_t> first(plan.split.size());
   if (splits > 0) {
-    std::vector<int64_t> parents(plan.split.size()), every(static_cast<std::size_t>(splits));
+    std::vector<int64_t> parents(plan.split.size());
     for (std::size_t k = 0; k < plan.split.size(); ++k) parents[k] = P.id[plan.split[k]];
-    MPI_Allgatherv(parents.data(), static_cast<int>(parents.size()), MPI_INT64_T, every.data(), count.data(),
-                   offset.data(), MPI_INT64_T, comm);
+    std::vector<int64_t> every = all_gather_concat(comm, parents);
     std::sort(every.begin(), every.end());
     for (std::size_t k = 0; k < parents.size(); ++k) {
       const auto rank_in_all = std::lower_bound(every.begin(), every.end(), parents[k]) - every.begin();
@@ -100,19 +93,12 @@ std::map<double, long long> fluid_count_by_size(MPI_Comm comm, const Particles& 
   for (std::size_t i = 0; i < P.n_owned; ++i)
     if (P.kind[i] == kFluid) ++local[P.size[i]];
   // The sizes differ between ranks: gather every rank's (size, count) pairs.
-  int nranks = 1;
-  MPI_Comm_size(comm, &nranks);
   std::vector<double> mine;
   for (const auto& [L, n] : local) {
     mine.push_back(L);
     mine.push_back(static_cast<double>(n));
   }
-  int n = static_cast<int>(mine.size());
-  std::vector<int> counts(nranks), offsets(nranks, 0);
-  MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, comm);
-  for (int r = 1; r < nranks; ++r) offsets[r] = offsets[r - 1] + counts[r - 1];
-  std::vector<double> every(offsets.back() + counts.back());
-  MPI_Allgatherv(mine.data(), n, MPI_DOUBLE, every.data(), counts.data(), offsets.data(), MPI_DOUBLE, comm);
+  const std::vector<double> every = all_gather_concat(comm, mine);
   std::map<double, long long> total;
   for (std::size_t k = 0; k + 1 < every.size(); k += 2) total[every[k]] += static_cast<long long>(every[k + 1]);
   return total;

@@ -331,10 +331,7 @@ void Simulation::advance() {
       halo_.gather(P.free_surface);  // the neighbours' flags say who is near the surface
     }
     ScopedPhase s(timers_, kOperators);
-    const ShiftStats st = shifting_displacements(model_, p_.shifting, P, nl_, dt, shift_);
-    shift_total_.moved += st.moved;
-    shift_total_.sum_ratio += st.sum_ratio;
-    shift_total_.max_ratio = std::max(shift_total_.max_ratio, st.max_ratio);
+    shift_total_.add(shifting_displacements(model_, p_.shifting, P, nl_, dt, shift_));
   }
   {
     ScopedPhase s(timers_, kOperators);

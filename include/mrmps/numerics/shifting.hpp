@@ -5,6 +5,7 @@
 /// a small displacement down the gradient of the particle concentration keeps the particles
 /// evenly spaced where the flow stretches or compresses them. Not in the paper; off by
 /// default (docs/numerics.md, "Particle shifting", has the measurements).
+#include <algorithm>
 #include <vector>
 
 #include "mrmps/numerics/operators.hpp"
@@ -25,6 +26,12 @@ struct ShiftStats {
   std::size_t moved = 0;
   double sum_ratio = 0;
   double max_ratio = 0;
+  /// Add another call's (counts and sums add, the largest is the larger).
+  void add(const ShiftStats& o) {
+    moved += o.moved;
+    sum_ratio += o.sum_ratio;
+    max_ratio = std::max(max_ratio, o.max_ratio);
+  }
 };
 
 /// The concentration gradient of particle i, the MPS form of Lind's grad C:

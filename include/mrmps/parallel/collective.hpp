@@ -49,4 +49,19 @@ std::vector<T> neighbor_exchange(MPI_Comm comm, const std::vector<int>& ranks, c
   return recv;
 }
 
+/// Every rank's `local` concatenated in rank order, on every rank (MPI_Allgatherv as bytes).
+/// T must be trivially copyable.
+template <class T>
+std::vector<T> all_gather_concat(MPI_Comm comm, const std::vector<T>& local) {
+  int nranks = 1;
+  MPI_Comm_size(comm, &nranks);
+  const int bytes = static_cast<int>(local.size() * sizeof(T));
+  std::vector<int> count(nranks), offset(nranks, 0);
+  MPI_Allgather(&bytes, 1, MPI_INT, count.data(), 1, MPI_INT, comm);
+  for (int r = 1; r < nranks; ++r) offset[r] = offset[r - 1] + count[r - 1];
+  std::vector<T> all(static_cast<std::size_t>(offset.back() + count.back()) / sizeof(T));
+  MPI_Allgatherv(local.data(), bytes, MPI_BYTE, all.data(), count.data(), offset.data(), MPI_BYTE, comm);
+  return all;
+}
+
 }  // namespace mrmps
