@@ -84,6 +84,7 @@ add_custom_target(mrmps_version_file
 
 add_library(mrmps_solver STATIC
   src/solver/ppe.cpp
+  src/solver/lagged_preconditioner.cpp
   src/solver/probes.cpp
   src/solver/gauges.cpp
   src/solver/rigid_bodies.cpp

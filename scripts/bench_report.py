@@ -109,7 +109,36 @@ def memory(runs, repeats):
     return lines
 
 
-TARGETS = [size_exponents, rank_efficiency, memory]
+# The time-to-solution run of scripts/bench: the 2D dam break from rest to tau = t sqrt(g/L) =
+# 1.5 (L = 0.146 m, the column's width), 1 rank.
+TTS_NAME, TTS_TAU = "dambreak_2d_tau1.5", 1.5
+
+
+def time_to_solution(runs, repeats):
+    """Core-seconds per unit tau per 10,000 particles of the 2D dam break (target <= 8)."""
+    lines = []
+    for (name, ranks), rs in sorted(runs.items()):
+        if name != TTS_NAME:
+            continue
+        for r in rs:
+            value = r["wall_s"] * ranks / TTS_TAU / (r["particles"] / 1e4)
+            lines.append(f"  2D dam break to tau {TTS_TAU}, {r['particles']} particles, {ranks} rank(s): "
+                         f"{r['wall_s']:.1f} s, {r['steps']} steps, {r['ppe_it']:.2f} PPE it/step: "
+                         f"{value:.2f} core-s per unit tau per 10,000 particles (target <= 8, {verdict(value <= 8)})")
+    return lines
+
+
+def marin_rate(runs, repeats):
+    """Particle-steps per second per core of the MARIN slice at 0.01 m, 1 rank (target >= 3e5)."""
+    lines = []
+    for r in runs.get(("dambreak_3d_marin", 1), []):
+        if r["l0"] is not None and abs(r["l0"] - 0.01) < 1e-9:
+            lines.append(f"  MARIN 3D slice, {r['particles']} particles, 1 rank: {r['rate']:.3g} particle-steps/s/core "
+                         f"(target >= 3e5, {verdict(r['rate'] >= 3e5)})")
+    return lines
+
+
+TARGETS = [size_exponents, rank_efficiency, memory, time_to_solution, marin_rate]
 
 
 def targets(logdir):

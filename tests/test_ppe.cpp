@@ -93,16 +93,16 @@ std::map<int64_t, double> pressures_after(const CaseParams& p, int steps) {
 }  // namespace
 
 TEST(Ppe, SymmetricAndConverges2D) {
-  check_step(small_case("dambreak_2d.yaml", {"particles.spacing=0.008"}));
+  check_step(small_case("dambreak_2d.yaml", {"particles.spacing=0.008", "ppe.preconditioner_lag=1"}));
 }
 
 TEST(Ppe, SymmetricAndConverges3D) {
-  check_step(small_case("dambreak_3d_small.yaml", {"particles.spacing=0.02"}));
+  check_step(small_case("dambreak_3d_small.yaml", {"particles.spacing=0.02", "ppe.preconditioner_lag=1"}));
 }
 
 TEST(Ppe, SymmetricWithInterfacePairs) {
   // Three levels (0.002 / 0.004 / 0.008) in one matrix: the mass-scaled Eq 20 rows stay symmetric.
-  check_step(small_case("dambreak_obstacle_2d/multi.yaml", {}));
+  check_step(small_case("dambreak_obstacle_2d/multi.yaml", {"ppe.preconditioner_lag=1"}));
 }
 
 TEST(Ppe, GamgAlsoConverges) {
@@ -141,6 +141,53 @@ TEST(Ppe, SparsePreconditionerSolvesTheSameSystem) {
   MPI_Allreduce(MPI_IN_PLACE, sums, 2, MPI_DOUBLE, MPI_SUM, PETSC_COMM_WORLD);
   ASSERT_GT(sums[1], 0);
   EXPECT_LT(std::sqrt(sums[0] / sums[1]), 1e-7);
+}
+
+namespace {
+
+/// Relative L2 difference of two pressure fields by particle id (all ranks).
+double relative_difference(const std::map<int64_t, double>& a, const std::map<int64_t, double>& b) {
+  EXPECT_EQ(a.size(), b.size());
+  double sums[2] = {0, 0};
+  for (const auto& [id, p] : a) {
+    const auto it = b.find(id);
+    const double q = it == b.end() ? 0.0 : it->second;
+    sums[0] += (p - q) * (p - q);
+    sums[1] += p * p;
+  }
+  MPI_Allreduce(MPI_IN_PLACE, sums, 2, MPI_DOUBLE, MPI_SUM, PETSC_COMM_WORLD);
+  return sums[1] > 0 ? std::sqrt(sums[0] / sums[1]) : 1.0;
+}
+
+}  // namespace
+
+TEST(Ppe, LaggedPreconditionerIsSymmetric) {
+  // Steps 1-4 apply the hierarchy of step 0 to their own rows, matched by particle id (at 2
+  // and 4 ranks some rows crossed a rank and take Jacobi): still a symmetric preconditioner,
+  // as CG needs (the check of expect_symmetric_preconditioner).
+  const CaseParams p = small_case("dambreak_2d.yaml", {"particles.spacing=0.008", "ppe.preconditioner_lag=10"});
+  std::ostringstream log;
+  Simulation sim(PETSC_COMM_WORLD, p, log);
+  sim.advance();
+  EXPECT_TRUE(sim.last_ppe().preconditioner_built);
+  for (int k = 0; k < 4; ++k) sim.advance();
+  EXPECT_FALSE(sim.last_ppe().preconditioner_built) << "step 5 should use the hierarchy of step 0";
+  EXPECT_GT(sim.last_ppe().reason, 0);
+  EXPECT_EQ(sim.pressure_solver().preconditioner_builds(), 1);
+  expect_symmetric_preconditioner(sim.pressure_solver().ksp(), sim.pressure_solver().matrix());
+}
+
+TEST(Ppe, LaggedPreconditionerSolvesTheSameSystem) {
+  // The preconditioner only steers CG: at rtol 1e-12, five steps with the hierarchy of step 0
+  // give the pressures of five steps that build it every step, to kappa * rtol (1e-8, as in
+  // SparsePreconditionerSolvesTheSameSystem; checked at 1e-7).
+  PetscOptionsSetValue(nullptr, "-pressure_ksp_rtol", "1e-12");
+  const auto every = pressures_after(small_case("dambreak_2d.yaml", {"particles.spacing=0.008",
+                                                                     "ppe.preconditioner_lag=1"}), 5);
+  const auto lagged = pressures_after(small_case("dambreak_2d.yaml", {"particles.spacing=0.008",
+                                                                      "ppe.preconditioner_lag=10"}), 5);
+  PetscOptionsClearValue(nullptr, "-pressure_ksp_rtol");
+  EXPECT_LT(relative_difference(every, lagged), 1e-7);
 }
 
 TEST(Ppe, KspReusedAcrossSteps) {

@@ -51,6 +51,22 @@ TEST(CheckpointSchedule, WallIntervalAndSteps) {
   EXPECT_FALSE(off.due(1e9, 20, 1e9));
 }
 
+TEST(CheckpointSchedule, WaitsForAnAlignedStep) {
+  // Aligned to 10 steps (ppe.preconditioner_lag): due by simulated time at step 34 (0.1 s), it
+  // is written at 40; every_steps 25 are written at the steps asked for.
+  CheckpointSchedule s(0.1, 0, 25, 10);
+  s.start(0, 0);
+  std::vector<long> at;
+  for (long step = 1; step <= 50; ++step) {
+    const double t = 0.003 * step;  // 0.1 s reached at step 34
+    if (s.due(t, step, 0)) {
+      at.push_back(step);
+      s.written(t, 0);
+    }
+  }
+  EXPECT_EQ(at, (std::vector<long>{25, 40, 50}));
+}
+
 TEST(CheckpointKeys, DefaultsOffAndNegativeRejected) {
   const std::string file = "/tmp/mrmps_test_checkpoint_keys.yaml";
   std::ofstream(file) << "particles: {spacing: 0.01}\n"

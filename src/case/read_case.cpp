@@ -82,6 +82,10 @@ PpeSettings read_ppe(Config& c, const KernelSettings& k) {
       c.get_double("ppe.preconditioner_radius", PpeSettings::default_preconditioner_radius(k.re, k.re_lap));
   if (s.preconditioner_radius != 0 && !(s.preconditioner_radius > 1 && s.preconditioner_radius <= k.re_lap))
     c.fail("ppe.preconditioner_radius", "must be 0 (off) or lie in (1, kernel.re_lap]");
+  s.preconditioner_lag = c.get_int("ppe.preconditioner_lag", s.preconditioner_lag);
+  if (s.preconditioner_lag < 1) c.fail("ppe.preconditioner_lag", "must be at least 1 (1: rebuilt every step)");
+  s.preconditioner_growth = c.get_double("ppe.preconditioner_growth", s.preconditioner_growth);
+  if (!(s.preconditioner_growth >= 1)) c.fail("ppe.preconditioner_growth", "must be at least 1");
   s.walls_unknown = get_enum(c, "ppe.walls", s.walls_unknown, {{"extrapolated", false}, {"unknowns", true}});
   s.laplacian_hydrostatic =
       get_enum(c, "ppe.laplacian_reference", s.laplacian_hydrostatic, {{"pressure", false}, {"hydrostatic", true}});

@@ -99,9 +99,12 @@ static bool pc_is_hypre(KSP ksp) {
 PressureSolver::PressureSolver(MPI_Comm comm, const PpeSettings& s, bool surface_hydrostatic, bool periodic)
     : comm_(comm), s_(s), surface_hydrostatic_(surface_hydrostatic), periodic_(periodic),
       ksp_(create_pressure_ksp(comm)),
-      hypre_(pc_is_hypre(ksp_)) {}
+      hypre_(pc_is_hypre(ksp_)) {
+  if (hypre_ && s_.preconditioner_lag > 1) lagged_ = std::make_unique<LaggedPreconditioner>(ksp_);
+}
 
 PressureSolver::~PressureSolver() {
+  lagged_.reset();  // before the KSP that holds its shell
   if (A_) MatDestroy(&A_);
   if (Ap_) MatDestroy(&Ap_);
   if (x_) VecDestroy(&x_);
@@ -340,13 +343,17 @@ Mat SplitCsr::create(MPI_Comm comm, PetscInt n_global) {
 }
 
 void PressureSolver::assemble(const MpsModel& m, const Particles& P, const NeighborList& nl,
-                              const std::vector<double>& div_v, double dt) {
+                              const std::vector<double>& div_v, double dt, long step) {
   // Local copies: the inner loop writes memory the compiler cannot tell apart from members.
   const PpeSettings s = s_;
   const bool surface_hydrostatic = surface_hydrostatic_, periodic = periodic_;
   // The last step's hierarchy and matrices go first, so they never coexist with the new ones
-  // (and the arrays of the matrices are free to be refilled).
+  // (and the arrays of the matrices are free to be refilled). With ppe.preconditioner_lag the
+  // hierarchy (and the matrix it was built on) stays until a step rebuilds it; the steps in
+  // between assemble no Ap.
+  rebuild_ = !lagged_ || rebuild_due(step);
   if (hypre_) check(KSPReset(ksp_), "KSPReset");
+  if (lagged_ && rebuild_) lagged_->reset();
   if (A_) MatDestroy(&A_);
   if (Ap_) MatDestroy(&Ap_);
   if (x_) VecDestroy(&x_);
@@ -357,13 +364,18 @@ void PressureSolver::assemble(const MpsModel& m, const Particles& P, const Neigh
   // BoomerAMG is built on Ap, CG iterates on A (docs/numerics.md, departure 9). Only for hypre:
   // GAMG's smoothers on A with eigenvalue bounds from Ap report an indefinite preconditioner
   // (measured: DIVERGED_INDEFINITE_PC at step 0).
-  const bool sparse_pc = hypre_ && s.preconditioner_radius > 0 && s.preconditioner_radius < m.re_lap_factor;
+  const bool sparse_pc =
+      hypre_ && rebuild_ && s.preconditioner_radius > 0 && s.preconditioner_radius < m.re_lap_factor;
   const PetscInt row_end = row_begin_ + n_local_;
   // Entries of a row: at most its neighbours within re_lap (dummies and the free surface make none).
   std::size_t entries_bound = 0;
   for (PetscInt k = 0; k < n_local_; ++k) entries_bound += nl.count(row_particle_[k]);
   a_rows_.clear(row_begin_, row_end, entries_bound);
-  p_rows_.clear(row_begin_, row_end, sparse_pc ? entries_bound : 0);
+  if (sparse_pc) p_rows_.clear(row_begin_, row_end, entries_bound);  // else the lagged hierarchy's matrix may hold them
+  if (lagged_) {
+    row_ids_.resize(n_local_);
+    row_diag_.resize(n_local_);
+  }
   const double n0 = m.at_re.n0;
   std::vector<double> rhs(n_local_);
   // Row i reads sum_j a_ij (P_i - P_j) = -m_i src_i (Eq 9 with the Laplacian of Eq 8). With
@@ -399,6 +411,10 @@ void PressureSolver::assemble(const MpsModel& m, const Particles& P, const Neigh
     const double a_diag = isolated ? 1.0 : diag;
     a_rows_.end_row(k, a_diag, isolated, periodic);
     if (sparse_pc) p_rows_.end_row(k, pdiag > 0 ? pdiag : a_diag, isolated, periodic);  // no near neighbour: A's
+    if (lagged_) {
+      row_ids_[k] = P.id[i];
+      row_diag_[k] = a_diag;
+    }
     // Eq 9 source: velocity divergence and PND deviation, times -m_i.
     const double gamma = interface ? s.gamma_interface : s.gamma;
     const double src = s.divergence_relaxation * (1.0 - gamma) * m.rho / dt * div_v[i] -
@@ -407,6 +423,7 @@ void PressureSolver::assemble(const MpsModel& m, const Particles& P, const Neigh
   }
   A_ = a_rows_.create(comm_, n_global_);
   if (sparse_pc) Ap_ = p_rows_.create(comm_, n_global_);
+  if (lagged_ && !rebuild_) lagged_->match(row_ids_, row_diag_);
   check(MatCreateVecs(A_, &x_, &b_), "MatCreateVecs");
   PetscScalar* b;
   PetscScalar* x;
@@ -418,6 +435,14 @@ void PressureSolver::assemble(const MpsModel& m, const Particles& P, const Neigh
   }
   check(VecRestoreArray(b_, &b), "VecRestoreArray");
   check(VecRestoreArray(x_, &x), "VecRestoreArray");
+}
+
+/// A fresh hierarchy is due: none yet (the first solve of a run or a restart), `step` a
+/// multiple of ppe.preconditioner_lag, or the last solve took more than
+/// ppe.preconditioner_growth times the iterations of the solve that built it.
+bool PressureSolver::rebuild_due(long step) const {
+  return !lagged_->built() || step % s_.preconditioner_lag == 0 ||
+         last_iterations_ > s_.preconditioner_growth * build_iterations_;
 }
 
 PpeStats PressureSolver::solve(Particles& P, long step) {
@@ -442,11 +467,23 @@ PpeStats PressureSolver::solve(Particles& P, long step) {
   }
   solved_local_ = n_local_;
   solved_global_ = n_global_;
-  check(KSPSetOperators(ksp_, A_, Ap_ ? Ap_ : A_), "KSPSetOperators");
+  if (lagged_) {
+    // The shell applies the hierarchy of the build step; this step's matrix is only CG's.
+    if (rebuild_) lagged_->build(Ap_ ? Ap_ : A_, row_ids_);
+    check(KSPSetOperators(ksp_, A_, A_), "KSPSetOperators");
+  } else {
+    check(KSPSetOperators(ksp_, A_, Ap_ ? Ap_ : A_), "KSPSetOperators");
+  }
   check(KSPSolve(ksp_, b_, x_), "KSPSolve");
   check(KSPGetConvergedReason(ksp_, &st.reason), "KSPGetConvergedReason");
   check(KSPGetIterationNumber(ksp_, &st.iterations), "KSPGetIterationNumber");
   check(KSPGetResidualNorm(ksp_, &st.residual), "KSPGetResidualNorm");
+  st.preconditioner_built = rebuild_;
+  if (rebuild_) {
+    ++builds_;
+    build_iterations_ = st.iterations;
+  }
+  last_iterations_ = st.iterations;
   if (st.reason < 0) {
     std::ostringstream msg;
     msg << "step " << step << ": pressure solve failed: " << KSPConvergedReasons[st.reason] << " after "

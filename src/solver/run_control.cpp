@@ -46,25 +46,28 @@ RunControl agree_run_control(MPI_Comm comm, bool checkpoint_due) {
   return RunControl{global[0] != 0, global[1]};
 }
 
-CheckpointSchedule::CheckpointSchedule(double interval, double wall_interval, long every_steps)
-    : interval_(interval), wall_interval_(wall_interval), every_steps_(every_steps) {}
+CheckpointSchedule::CheckpointSchedule(double interval, double wall_interval, long every_steps, long align_steps)
+    : interval_(interval), wall_interval_(wall_interval), every_steps_(every_steps),
+      align_steps_(align_steps > 0 ? align_steps : 1) {}
 
 void CheckpointSchedule::start(double t, double wall) {
   // The first multiple of the interval after t (the same rule as the field outputs).
   next_t_ = interval_ > 0 ? interval_ * (std::floor(t / interval_ * (1 + 1e-12)) + 1) : 0;
   last_wall_ = wall;
+  pending_ = false;
 }
 
-bool CheckpointSchedule::due(double t, long step, double wall) const {
+bool CheckpointSchedule::due(double t, long step, double wall) {
   const double eps = 1e-12 * std::max(1.0, std::abs(t));
-  return (interval_ > 0 && t >= next_t_ - eps) || (wall_interval_ > 0 && wall - last_wall_ >= wall_interval_) ||
-         (every_steps_ > 0 && step % every_steps_ == 0);
+  pending_ = pending_ || (interval_ > 0 && t >= next_t_ - eps) || (wall_interval_ > 0 && wall - last_wall_ >= wall_interval_);
+  return (pending_ && step % align_steps_ == 0) || (every_steps_ > 0 && step % every_steps_ == 0);
 }
 
 void CheckpointSchedule::written(double t, double wall) {
   const double eps = 1e-12 * std::max(1.0, std::abs(t));
   while (interval_ > 0 && next_t_ <= t + eps) next_t_ += interval_;
   last_wall_ = wall;
+  pending_ = false;
 }
 
 void write_status(const std::string& out_dir, const std::string& status) {

@@ -91,10 +91,11 @@ void Simulation::summary(int status) {
   std::snprintf(line, sizeof line,
                 "\nsteps %ld, simulated %.5f s, wall %.2f s\n"
                 "particle-steps per second per core: %.4g\n"
-                "PPE iterations per step: %.2f\n"
+                "PPE iterations per step: %.2f, preconditioner built in %ld of %ld steps\n"
                 "peak memory: %.1f MB max per rank; %.0f B per particle (all ranks), %.0f B per particle above "
                 "start-up\n",
-                step_, t_, wall, rate, iterations, rss_max / 1024, b_per, b_above);
+                step_, t_, wall, rate, iterations, ppe_.preconditioner_builds(), steps_run, rss_max / 1024, b_per,
+                b_above);
   log_ << line << balancer_->summary();
   std::snprintf(line, sizeof line, "halo of the last step: %lld ghost particles sent (all ranks), %lld max per rank\n",
                 sent_sum, sent_max);
@@ -136,6 +137,7 @@ void Simulation::summary(int status) {
   j.add("ppe", JsonObject()
                    .add("iterations_per_step", iterations)
                    .add("iterations", ppe_iterations_)
+                   .add("preconditioner_builds", ppe_.preconditioner_builds())
                    .add("rows_last", static_cast<long long>(ppe_stats_.rows)));
   j.add("memory", JsonObject()
                       .add("peak_mb_max_per_rank", rss_max / 1024)

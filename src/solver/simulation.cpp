@@ -60,7 +60,8 @@ Simulation::Simulation(MPI_Comm comm, const CaseParams& p, std::ostream& log)
   balancer_ = std::make_unique<LoadBalancer>(*part_, P_, p.balance.threshold, p.balance.check_every, p.output.dir,
                                              p.restart.empty() ? -1 : step_);
   if (!balance_history.empty()) balancer_->set_history(balance_history);  // bitwise restarts
-  checkpoints_ = CheckpointSchedule(p.checkpoint.interval, p.checkpoint.wall_interval, p.checkpoint.every_steps);
+  checkpoints_ = CheckpointSchedule(p.checkpoint.interval, p.checkpoint.wall_interval, p.checkpoint.every_steps,
+                                    ppe_.preconditioner_period());
 }
 
 void Simulation::make_domain(const CellGrid& grid) {
@@ -282,7 +283,7 @@ void Simulation::advance() {
   }
   {
     ScopedPhase s(timers_, kPpeAssembly);
-    ppe_.assemble(model_, P, nl_, work1_, dt);
+    ppe_.assemble(model_, P, nl_, work1_, dt, step_);
   }
   {
     ScopedPhase s(timers_, kPpeSolve);

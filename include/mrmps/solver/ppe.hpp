@@ -4,6 +4,7 @@
 /// `pressure_`, CG + hypre BoomerAMG by default).
 #include <petscksp.h>
 
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -11,6 +12,7 @@
 #include "mrmps/errors.hpp"
 #include "mrmps/numerics/operators.hpp"
 #include "mrmps/parallel/halo.hpp"
+#include "mrmps/solver/lagged_preconditioner.hpp"
 #include "mrmps/solver/settings.hpp"
 
 namespace mrmps {
@@ -21,6 +23,7 @@ struct PpeStats {
   PetscReal residual = 0;
   PetscInt rows = 0;  ///< global unknowns
   KSPConvergedReason reason = KSP_CONVERGED_ITERATING;
+  bool preconditioner_built = true;  ///< false: the hierarchy of an earlier step (ppe.preconditioner_lag)
 };
 
 /// True for kinds whose particles are PPE unknowns (fluid that is not free surface).
@@ -90,12 +93,19 @@ class PressureSolver {
   /// b_i = -m_i [beta (1-gamma) rho/dt div V*_i - gamma rho/dt^2 (n_i - n0)/n0] (Eq 9;
   /// beta = ppe.divergence_relaxation). Free-surface neighbours are Dirichlet 0; dummies are
   /// left out; with walls extrapolated, solid neighbours are Dirichlet values (P.pressure).
+  /// `step`: the steps completed before this one; with ppe.preconditioner_lag the preconditioner
+  /// is built when it is a multiple of the lag (and on the first solve, and early when the
+  /// iterations grow), so that a restart from a checkpoint at such a step repeats the straight run.
   void assemble(const MpsModel& m, const Particles& P, const NeighborList& nl, const std::vector<double>& div_v,
-                double dt);
+                double dt, long step);
   /// Solve from the previous pressure as initial guess; writes P.pressure of owned particles
   /// (0 on the free surface). Throws RunError (naming the step) when KSP fails.
   PpeStats solve(Particles& P, long step);
   const PpeSettings& settings() const { return s_; }
+  /// Steps between regular preconditioner builds (1 without a lagged preconditioner).
+  int preconditioner_period() const { return lagged_ ? s_.preconditioner_lag : 1; }
+  /// Preconditioner builds so far (one per solve without ppe.preconditioner_lag).
+  long preconditioner_builds() const { return builds_; }
 
   Mat matrix() const { return A_; }
   /// The matrix the preconditioner is built on: the sparser one of ppe.preconditioner_radius, or A.
@@ -114,6 +124,14 @@ class PressureSolver {
   PetscInt row_begin_ = 0, n_local_ = 0, n_global_ = 0;
   PetscInt solved_local_ = -1, solved_global_ = -1;  ///< sizes of the last solve (KSP reuse)
   std::vector<int32_t> row_particle_;  ///< local row -> owned particle index
+  /// ppe.preconditioner_lag > 1 with hypre: the hierarchy kept between steps (else null).
+  std::unique_ptr<LaggedPreconditioner> lagged_;
+  bool rebuild_ = true;  ///< this step builds the preconditioner
+  PetscInt build_iterations_ = 0, last_iterations_ = 0;
+  long builds_ = 0;
+  std::vector<int64_t> row_ids_;  ///< local row -> particle id (lagged_ only)
+  std::vector<double> row_diag_;  ///< local row -> diagonal of A (lagged_ only)
+  bool rebuild_due(long step) const;
   SplitCsr a_rows_, p_rows_;  ///< the arrays of A_ and Ap_
 };
 

@@ -27,23 +27,28 @@ RunControl agree_run_control(MPI_Comm comm, bool checkpoint_due);
 
 /// When checkpoints are due: every `interval` simulated seconds (checkpoint.interval),
 /// `wall_interval` wall seconds (checkpoint.wall_interval) or `every_steps` steps
-/// (checkpoint.every_steps); 0 turns each off.
+/// (checkpoint.every_steps); 0 turns each off. A checkpoint due by simulated or wall time is
+/// written after the first step whose number is a multiple of `align_steps`
+/// (ppe.preconditioner_lag: the steps that build the pressure preconditioner afresh, so that a
+/// restart repeats the straight run); `every_steps` are written at the steps asked for.
 class CheckpointSchedule {
  public:
   CheckpointSchedule() = default;
-  CheckpointSchedule(double interval, double wall_interval, long every_steps);
+  CheckpointSchedule(double interval, double wall_interval, long every_steps, long align_steps = 1);
   /// Start counting from simulated time t (a fresh run: 0; a restart: the checkpoint's time)
   /// and wall time `wall`.
   void start(double t, double wall);
-  /// True when a checkpoint is due after the step that reached time t, step `step`.
-  bool due(double t, long step, double wall) const;
+  /// True when a checkpoint is due after the step that reached time t, step `step` (one due by
+  /// time at an unaligned step stays pending until an aligned one).
+  bool due(double t, long step, double wall);
   /// A checkpoint was written at time t, wall time `wall`.
   void written(double t, double wall);
 
  private:
   double interval_ = 0, wall_interval_ = 0;
-  long every_steps_ = 0;
+  long every_steps_ = 0, align_steps_ = 1;
   double next_t_ = 0, last_wall_ = 0;
+  bool pending_ = false;
 };
 
 /// Write `status` ("running", "finished", "interrupted", "failed") as the one line of

@@ -19,6 +19,12 @@ struct PpeSettings {
   /// ppe.preconditioner_radius: the preconditioner sees the pairs within this factor of l0 (0: all).
   /// Derived: min(kernel.re, 2.1) when that is below kernel.re_lap, else 0 (default_preconditioner_radius).
   double preconditioner_radius = -1;
+  /// ppe.preconditioner_lag: BoomerAMG is rebuilt at least every this many steps (1: every step);
+  /// in between, the last hierarchy preconditions the new matrix through the particles' ids.
+  int preconditioner_lag = 10;
+  /// ppe.preconditioner_growth: rebuild early when a lagged solve takes more than this factor
+  /// times the iterations of the solve that built the hierarchy.
+  double preconditioner_growth = 1.5;
   bool walls_unknown = false;          ///< ppe.walls: unknowns (first wall layer in the PPE) | extrapolated
   bool laplacian_hydrostatic = true;   ///< ppe.laplacian_reference: hydrostatic (Laplacian of P - rho g.r) | pressure
   static double default_preconditioner_radius(double re, double re_lap) {

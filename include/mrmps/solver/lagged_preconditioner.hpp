@@ -1,0 +1,47 @@
+#pragma once
+/// @file lagged_preconditioner.hpp
+/// A preconditioner (BoomerAMG by default) built on the PPE matrix of one step and applied to
+/// the matrices of the next steps (ppe.preconditioner_lag). The rows change between steps
+/// (particles join and leave the free surface, cross ranks, split and merge), so a row of a
+/// later step is matched to the row of the build step by its particle's id: with S the
+/// selection of the matched rows and D the diagonal of the others,
+///   M^-1 = S^T B^-1 S + D^-1 on the unmatched rows,
+/// which is symmetric positive definite whenever B^-1 is, as CG needs.
+#include <petscksp.h>
+
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+namespace mrmps {
+
+class LaggedPreconditioner {
+ public:
+  /// Takes over the configured preconditioner of `ksp` and gives the KSP a shell that applies it.
+  explicit LaggedPreconditioner(KSP ksp);
+  ~LaggedPreconditioner();
+  LaggedPreconditioner(const LaggedPreconditioner&) = delete;
+  LaggedPreconditioner& operator=(const LaggedPreconditioner&) = delete;
+
+  /// Free the hierarchy (before a rebuild step assembles its matrices).
+  void reset();
+  /// Build on `pmat`, whose local row k is the particle with id `row_ids[k]` (collective).
+  void build(Mat pmat, const std::vector<int64_t>& row_ids);
+  /// Match this step's rows (local row k: particle `row_ids[k]`, diagonal `diag[k]`) with the
+  /// rows of the build step; returns the number of unmatched local rows.
+  std::size_t match(const std::vector<int64_t>& row_ids, const std::vector<double>& diag);
+  bool built() const { return built_; }
+
+ private:
+  static PetscErrorCode apply_shell(PC shell, Vec x, Vec y);
+  PetscErrorCode apply(Vec x, Vec y);
+
+  PC pc_ = nullptr;                                   ///< the configured preconditioner (hypre)
+  bool built_ = false, identity_ = true;              ///< identity_: this step's rows are the build's
+  Vec x_built_ = nullptr, y_built_ = nullptr;         ///< vectors of the build step's layout
+  std::vector<std::pair<int64_t, PetscInt>> built_ids_;  ///< (id, local row) of the build, by id
+  std::vector<PetscInt> to_built_;                    ///< this step's row -> build row, -1: unmatched
+  std::vector<double> inv_diag_;                      ///< 1 / diagonal of this step's rows
+};
+
+}  // namespace mrmps
