@@ -111,6 +111,8 @@ ShiftingSettings read_shifting(Config& c) {
   s.limit = c.get_double("shifting.limit", s.limit);
   if (!(s.limit > 0 && s.limit <= 0.5)) c.fail("shifting.limit", "must lie in (0, 0.5] (a fraction of the particle size)");
   s.tangential = get_enum(c, "shifting.surface", s.tangential, {{"tangential", true}, {"none", false}});
+  s.min_density = c.get_double("shifting.min_density", s.min_density);
+  if (!(s.min_density >= 0 && s.min_density < 1)) c.fail("shifting.min_density", "must lie in [0, 1) (a fraction of n0)");
   return s;
 }
 

@@ -35,7 +35,7 @@ ShiftStats shifting_displacements(const MpsModel& m, const ShiftingSettings& s, 
   dr.assign(P.n_owned, Vec3::Zero());
   ShiftStats stats;
   for (std::size_t i = 0; i < P.n_owned; ++i) {
-    if (P.kind[i] != kFluid) continue;
+    if (P.kind[i] != kFluid || P.number_density[i] < s.min_density * m.at_re.n0) continue;
     const double L = P.size[i];
     bool near = false;
     Vec3 d = -s.coefficient * L * P.velocity[i].norm() * dt * gradient_and_surface(m, P, nl, i, near);

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "mrmps/errors.hpp"
+#include "mrmps/parallel/collective.hpp"
 
 namespace mrmps {
 namespace {
@@ -32,12 +33,18 @@ LaggedPreconditioner::LaggedPreconditioner(KSP ksp) {
 }
 
 LaggedPreconditioner::~LaggedPreconditioner() {
+  if (scatter_) VecScatterDestroy(&scatter_);
   if (x_built_) VecDestroy(&x_built_);
   if (y_built_) VecDestroy(&y_built_);
   if (pc_) PCDestroy(&pc_);
 }
 
+void LaggedPreconditioner::drop_scatter() {
+  if (scatter_) check(VecScatterDestroy(&scatter_), "VecScatterDestroy");
+}
+
 void LaggedPreconditioner::reset() {
+  drop_scatter();
   if (!built_) return;
   check(PCReset(pc_), "PCReset");
   check(VecDestroy(&x_built_), "VecDestroy");
@@ -50,6 +57,7 @@ void LaggedPreconditioner::build(Mat pmat, const std::vector<int64_t>& row_ids) 
   check(PCSetOperators(pc_, pmat, pmat), "PCSetOperators");
   check(PCSetUp(pc_), "PCSetUp");
   check(MatCreateVecs(pmat, &x_built_, &y_built_), "MatCreateVecs");
+  check(VecGetOwnershipRange(x_built_, &built_begin_, nullptr), "VecGetOwnershipRange");
   built_ids_.resize(row_ids.size());
   for (std::size_t k = 0; k < row_ids.size(); ++k) built_ids_[k] = {row_ids[k], static_cast<PetscInt>(k)};
   std::sort(built_ids_.begin(), built_ids_.end());
@@ -57,19 +65,56 @@ void LaggedPreconditioner::build(Mat pmat, const std::vector<int64_t>& row_ids) 
   identity_ = true;
 }
 
-std::size_t LaggedPreconditioner::match(const std::vector<int64_t>& row_ids, const std::vector<double>& diag) {
+long long LaggedPreconditioner::match(MPI_Comm comm, PetscInt row_begin, const std::vector<int64_t>& row_ids) {
   identity_ = false;
-  to_built_.resize(row_ids.size());
-  inv_diag_.resize(row_ids.size());
-  std::size_t unmatched = 0;
+  drop_scatter();
+  from_.clear();
+  to_.clear();
+  // The build row of particle `id` on this rank, or -1.
+  auto built_row = [&](int64_t id) -> long long {
+    const auto it = std::lower_bound(built_ids_.begin(), built_ids_.end(), std::make_pair(id, PetscInt{-1}));
+    return it != built_ids_.end() && it->first == id ? built_begin_ + it->second : -1;
+  };
+  std::vector<int64_t> missing;
+  std::vector<PetscInt> missing_row;
   for (std::size_t k = 0; k < row_ids.size(); ++k) {
-    const auto it = std::lower_bound(built_ids_.begin(), built_ids_.end(), std::make_pair(row_ids[k], PetscInt{-1}));
-    const bool found = it != built_ids_.end() && it->first == row_ids[k];
-    to_built_[k] = found ? it->second : -1;
-    inv_diag_[k] = 1.0 / diag[k];
-    unmatched += !found;
+    const long long g = built_row(row_ids[k]);
+    if (g >= 0) {
+      from_.push_back(row_begin + static_cast<PetscInt>(k));
+      to_.push_back(static_cast<PetscInt>(g));
+    } else {
+      missing.push_back(row_ids[k]);
+      missing_row.push_back(row_begin + static_cast<PetscInt>(k));
+    }
   }
+  // Particles that crossed a rank since the build have their build row on another rank: every
+  // rank answers for the ids it held (an id is on one rank at a time).
+  const std::vector<int64_t> asked = all_gather_concat(comm, missing);
+  std::vector<long long> answer(asked.size());
+  for (std::size_t a = 0; a < asked.size(); ++a) answer[a] = built_row(asked[a]);
+  MPI_Allreduce(MPI_IN_PLACE, answer.data(), static_cast<int>(answer.size()), MPI_LONG_LONG, MPI_MAX, comm);
+  long long n_missing = static_cast<long long>(missing.size()), first = 0;
+  MPI_Exscan(&n_missing, &first, 1, MPI_LONG_LONG, MPI_SUM, comm);
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  if (rank == 0) first = 0;
+  long long unmatched = 0;
+  for (std::size_t m = 0; m < missing.size(); ++m) {
+    const long long g = answer[static_cast<std::size_t>(first) + m];
+    if (g < 0) {
+      ++unmatched;
+      continue;
+    }
+    from_.push_back(missing_row[m]);
+    to_.push_back(static_cast<PetscInt>(g));
+  }
+  MPI_Allreduce(MPI_IN_PLACE, &unmatched, 1, MPI_LONG_LONG, MPI_SUM, comm);
   return unmatched;
+}
+
+void LaggedPreconditioner::set_diagonal(const std::vector<double>& diag) {
+  inv_diag_.resize(diag.size());
+  for (std::size_t k = 0; k < diag.size(); ++k) inv_diag_[k] = 1.0 / diag[k];
 }
 
 PetscErrorCode LaggedPreconditioner::apply_shell(PC shell, Vec x, Vec y) {
@@ -84,24 +129,32 @@ PetscErrorCode LaggedPreconditioner::apply(Vec x, Vec y) {
     PetscCall(PCApply(pc_, x, y));
     PetscFunctionReturn(0);
   }
-  const PetscInt n = static_cast<PetscInt>(to_built_.size());
-  const PetscScalar* xa;
-  PetscScalar* xb;
+  if (!scatter_) {  // this step's layout is x's: the plan of the matched rows
+    MPI_Comm comm;
+    PetscCall(PetscObjectGetComm(reinterpret_cast<PetscObject>(x), &comm));
+    IS from, to;
+    PetscCall(ISCreateGeneral(comm, static_cast<PetscInt>(from_.size()), from_.data(), PETSC_USE_POINTER, &from));
+    PetscCall(ISCreateGeneral(comm, static_cast<PetscInt>(to_.size()), to_.data(), PETSC_USE_POINTER, &to));
+    PetscCall(VecScatterCreate(x, from, x_built_, to, &scatter_));
+    PetscCall(ISDestroy(&from));
+    PetscCall(ISDestroy(&to));
+  }
   PetscCall(VecSet(x_built_, 0.0));  // build rows no row of this step matches
-  PetscCall(VecGetArrayRead(x, &xa));
-  PetscCall(VecGetArray(x_built_, &xb));
-  for (PetscInt k = 0; k < n; ++k)
-    if (to_built_[k] >= 0) xb[to_built_[k]] = xa[k];
-  PetscCall(VecRestoreArray(x_built_, &xb));
+  PetscCall(VecScatterBegin(scatter_, x, x_built_, INSERT_VALUES, SCATTER_FORWARD));
+  PetscCall(VecScatterEnd(scatter_, x, x_built_, INSERT_VALUES, SCATTER_FORWARD));
   PetscCall(PCApply(pc_, x_built_, y_built_));
-  const PetscScalar* yb;
+  // Jacobi everywhere, then the matched rows overwritten with the V-cycle's result.
+  const PetscScalar* xa;
   PetscScalar* ya;
-  PetscCall(VecGetArrayRead(y_built_, &yb));
+  PetscInt n;
+  PetscCall(VecGetLocalSize(y, &n));
+  PetscCall(VecGetArrayRead(x, &xa));
   PetscCall(VecGetArray(y, &ya));
-  for (PetscInt k = 0; k < n; ++k) ya[k] = to_built_[k] >= 0 ? yb[to_built_[k]] : inv_diag_[k] * xa[k];
+  for (PetscInt k = 0; k < n; ++k) ya[k] = inv_diag_[k] * xa[k];
   PetscCall(VecRestoreArray(y, &ya));
-  PetscCall(VecRestoreArrayRead(y_built_, &yb));
   PetscCall(VecRestoreArrayRead(x, &xa));
+  PetscCall(VecScatterBegin(scatter_, y_built_, y, INSERT_VALUES, SCATTER_REVERSE));
+  PetscCall(VecScatterEnd(scatter_, y_built_, y, INSERT_VALUES, SCATTER_REVERSE));
   PetscFunctionReturn(0);
 }
 

@@ -16,6 +16,10 @@ void check(PetscErrorCode ierr, const char* what) {
   if (ierr) throw RunError(std::string("PETSc error in ") + what + " (code " + std::to_string(ierr) + ")");
 }
 
+/// A lagged step whose rows have no match in the build step for more than this fraction of
+/// the unknowns builds a fresh hierarchy instead (docs/performance.md, "The lagged preconditioner").
+constexpr double kMaxUnmatched = 0.02;
+
 /// Row scaling m_i / m_ref = (L_i / L_ref)^D: makes -m <lap> symmetric (method notes 3).
 inline double row_scale(const MpsModel& m, double L) { return m.mass(L) / m.rho; }
 
@@ -352,6 +356,16 @@ void PressureSolver::assemble(const MpsModel& m, const Particles& P, const Neigh
   // hierarchy (and the matrix it was built on) stays until a step rebuilds it; the steps in
   // between assemble no Ap.
   rebuild_ = !lagged_ || rebuild_due(step);
+  if (lagged_) {
+    row_ids_.resize(n_local_);
+    for (PetscInt k = 0; k < n_local_; ++k) row_ids_[k] = P.id[row_particle_[k]];
+  }
+  if (!rebuild_) {
+    // Rows the hierarchy has not seen (off the surface since the build, split, merged) take
+    // Jacobi; each costs about an iteration, so many of them call for a build.
+    const long long unmatched = lagged_->match(comm_, row_begin_, row_ids_);
+    rebuild_ = unmatched > kMaxUnmatched * n_global_;
+  }
   if (hypre_) check(KSPReset(ksp_), "KSPReset");
   if (lagged_ && rebuild_) lagged_->reset();
   if (A_) MatDestroy(&A_);
@@ -372,10 +386,7 @@ void PressureSolver::assemble(const MpsModel& m, const Particles& P, const Neigh
   for (PetscInt k = 0; k < n_local_; ++k) entries_bound += nl.count(row_particle_[k]);
   a_rows_.clear(row_begin_, row_end, entries_bound);
   if (sparse_pc) p_rows_.clear(row_begin_, row_end, entries_bound);  // else the lagged hierarchy's matrix may hold them
-  if (lagged_) {
-    row_ids_.resize(n_local_);
-    row_diag_.resize(n_local_);
-  }
+  if (lagged_) row_diag_.resize(n_local_);
   const double n0 = m.at_re.n0;
   std::vector<double> rhs(n_local_);
   // Row i reads sum_j a_ij (P_i - P_j) = -m_i src_i (Eq 9 with the Laplacian of Eq 8). With
@@ -411,10 +422,7 @@ void PressureSolver::assemble(const MpsModel& m, const Particles& P, const Neigh
     const double a_diag = isolated ? 1.0 : diag;
     a_rows_.end_row(k, a_diag, isolated, periodic);
     if (sparse_pc) p_rows_.end_row(k, pdiag > 0 ? pdiag : a_diag, isolated, periodic);  // no near neighbour: A's
-    if (lagged_) {
-      row_ids_[k] = P.id[i];
-      row_diag_[k] = a_diag;
-    }
+    if (lagged_) row_diag_[k] = a_diag;
     // Eq 9 source: velocity divergence and PND deviation, times -m_i.
     const double gamma = interface ? s.gamma_interface : s.gamma;
     const double src = s.divergence_relaxation * (1.0 - gamma) * m.rho / dt * div_v[i] -
@@ -423,7 +431,7 @@ void PressureSolver::assemble(const MpsModel& m, const Particles& P, const Neigh
   }
   A_ = a_rows_.create(comm_, n_global_);
   if (sparse_pc) Ap_ = p_rows_.create(comm_, n_global_);
-  if (lagged_ && !rebuild_) lagged_->match(row_ids_, row_diag_);
+  if (!rebuild_) lagged_->set_diagonal(row_diag_);
   check(MatCreateVecs(A_, &x_, &b_), "MatCreateVecs");
   PetscScalar* b;
   PetscScalar* x;

@@ -18,6 +18,10 @@ struct ShiftingSettings {
   double coefficient = 2.0;  ///< shifting.coefficient: A of D = A L_i |V_i| dt (Lind et al.: 1-6, 2 typical)
   double limit = 0.1;        ///< shifting.limit: largest |dr| as a fraction of L_i
   bool tangential = true;    ///< shifting.surface: tangential (Khayyer et al.) | none (no shift near the surface)
+  /// shifting.min_density: particles whose PND is below this fraction of n0 (spray, a sheet a
+  /// particle or two thick) are not shifted: their concentration gradient is that of the
+  /// missing neighbours, and a shift capped at shifting.limit each step carried them away.
+  double min_density = 0.5;
 };
 
 /// What shifting did to the owned fluid in one call: particles moved and the sum and largest
