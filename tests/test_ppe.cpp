@@ -163,8 +163,8 @@ double relative_difference(const std::map<int64_t, double>& a, const std::map<in
 
 TEST(Ppe, LaggedPreconditionerIsSymmetric) {
   // Steps 1-4 apply the hierarchy of step 0 to their own rows, matched by particle id (at 2
-  // and 4 ranks some rows crossed a rank and take Jacobi): still a symmetric preconditioner,
-  // as CG needs (the check of expect_symmetric_preconditioner).
+  // and 4 ranks some to their build row on another rank; rows without a match take Jacobi):
+  // still a symmetric preconditioner, as CG needs (the check of expect_symmetric_preconditioner).
   const CaseParams p = small_case("dambreak_2d.yaml", {"particles.spacing=0.008", "ppe.preconditioner_lag=10"});
   std::ostringstream log;
   Simulation sim(PETSC_COMM_WORLD, p, log);

@@ -104,14 +104,16 @@ TEST(Shifting, SurfaceParticlesMoveOnlyAlongTheSurface) {
 TEST(Shifting, SprayIsNotShifted) {
   // Four particles in a square, one pushed towards another: a drop of spray, PND far below
   // half n0. Its concentration gradient is that of the missing neighbours; below
-  // shifting.min_density it is left where the flow puts it. With min_density 0 it moves.
+  // shifting.min_density 0.5 it is left where the flow puts it. With min_density 0 it moves.
   const int n = 2;
   Block b(2, n, 1.0);
   b.P.position[0] += Vec3(0.2 * l0, 0, 0);
   b.refresh(2, n);
   ASSERT_LT(b.P.number_density[0], 0.5 * b.m.at_re.n0);
   std::vector<Vec3> dr;
-  const ShiftStats st = shifting_displacements(b.m, ShiftingSettings{}, b.P, b.nl, dt, dr);
+  ShiftingSettings dense;
+  dense.min_density = 0.5;
+  const ShiftStats st = shifting_displacements(b.m, dense, b.P, b.nl, dt, dr);
   EXPECT_EQ(st.moved, 0u);
   ShiftingSettings all;
   all.min_density = 0;

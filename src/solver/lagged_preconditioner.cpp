@@ -52,7 +52,7 @@ void LaggedPreconditioner::reset() {
   built_ = false;
 }
 
-void LaggedPreconditioner::build(Mat pmat, const std::vector<int64_t>& row_ids) {
+void LaggedPreconditioner::build(Mat pmat, const std::vector<int64_t>& row_ids, const std::vector<double>& row_sizes) {
   reset();
   check(PCSetOperators(pc_, pmat, pmat), "PCSetOperators");
   check(PCSetUp(pc_), "PCSetUp");
@@ -61,39 +61,55 @@ void LaggedPreconditioner::build(Mat pmat, const std::vector<int64_t>& row_ids) 
   built_ids_.resize(row_ids.size());
   for (std::size_t k = 0; k < row_ids.size(); ++k) built_ids_[k] = {row_ids[k], static_cast<PetscInt>(k)};
   std::sort(built_ids_.begin(), built_ids_.end());
+  built_sizes_ = row_sizes;
   built_ = true;
   identity_ = true;
 }
 
-long long LaggedPreconditioner::match(MPI_Comm comm, PetscInt row_begin, const std::vector<int64_t>& row_ids) {
+namespace {
+
+/// A row looked for on the other ranks: its particle's id and size.
+struct RowKey {
+  int64_t id;
+  double size;
+};
+
+}  // namespace
+
+long long LaggedPreconditioner::match(MPI_Comm comm, PetscInt row_begin, const std::vector<int64_t>& row_ids,
+                                      const std::vector<double>& row_sizes, long long give_up) {
   identity_ = false;
   drop_scatter();
   from_.clear();
   to_.clear();
-  // The build row of particle `id` on this rank, or -1.
-  auto built_row = [&](int64_t id) -> long long {
+  // The build row of particle `id` at size `size` on this rank (global), or -1.
+  auto built_row = [&](int64_t id, double size) -> long long {
     const auto it = std::lower_bound(built_ids_.begin(), built_ids_.end(), std::make_pair(id, PetscInt{-1}));
-    return it != built_ids_.end() && it->first == id ? built_begin_ + it->second : -1;
+    if (it == built_ids_.end() || it->first != id || built_sizes_[it->second] != size) return -1;
+    return built_begin_ + it->second;
   };
-  std::vector<int64_t> missing;
+  std::vector<RowKey> missing;
   std::vector<PetscInt> missing_row;
   for (std::size_t k = 0; k < row_ids.size(); ++k) {
-    const long long g = built_row(row_ids[k]);
+    const long long g = built_row(row_ids[k], row_sizes[k]);
     if (g >= 0) {
       from_.push_back(row_begin + static_cast<PetscInt>(k));
       to_.push_back(static_cast<PetscInt>(g));
     } else {
-      missing.push_back(row_ids[k]);
+      missing.push_back({row_ids[k], row_sizes[k]});
       missing_row.push_back(row_begin + static_cast<PetscInt>(k));
     }
   }
+  long long n_missing = static_cast<long long>(missing.size()), all_missing = 0;
+  MPI_Allreduce(&n_missing, &all_missing, 1, MPI_LONG_LONG, MPI_SUM, comm);
+  if (all_missing > give_up) return all_missing;
   // Particles that crossed a rank since the build have their build row on another rank: every
   // rank answers for the ids it held (an id is on one rank at a time).
-  const std::vector<int64_t> asked = all_gather_concat(comm, missing);
+  const std::vector<RowKey> asked = all_gather_concat(comm, missing);
   std::vector<long long> answer(asked.size());
-  for (std::size_t a = 0; a < asked.size(); ++a) answer[a] = built_row(asked[a]);
+  for (std::size_t a = 0; a < asked.size(); ++a) answer[a] = built_row(asked[a].id, asked[a].size);
   MPI_Allreduce(MPI_IN_PLACE, answer.data(), static_cast<int>(answer.size()), MPI_LONG_LONG, MPI_MAX, comm);
-  long long n_missing = static_cast<long long>(missing.size()), first = 0;
+  long long first = 0;
   MPI_Exscan(&n_missing, &first, 1, MPI_LONG_LONG, MPI_SUM, comm);
   int rank = 0;
   MPI_Comm_rank(comm, &rank);

@@ -358,12 +358,17 @@ void PressureSolver::assemble(const MpsModel& m, const Particles& P, const Neigh
   rebuild_ = !lagged_ || rebuild_due(step);
   if (lagged_) {
     row_ids_.resize(n_local_);
-    for (PetscInt k = 0; k < n_local_; ++k) row_ids_[k] = P.id[row_particle_[k]];
+    row_sizes_.resize(n_local_);
+    for (PetscInt k = 0; k < n_local_; ++k) {
+      row_ids_[k] = P.id[row_particle_[k]];
+      row_sizes_[k] = P.size[row_particle_[k]];
+    }
   }
   if (!rebuild_) {
     // Rows the hierarchy has not seen (off the surface since the build, split, merged) take
     // Jacobi; each costs about an iteration, so many of them call for a build.
-    const long long unmatched = lagged_->match(comm_, row_begin_, row_ids_);
+    const long long unmatched = lagged_->match(comm_, row_begin_, row_ids_, row_sizes_,
+                                               static_cast<long long>(kMaxUnmatched * n_global_));
     rebuild_ = unmatched > kMaxUnmatched * n_global_;
   }
   if (hypre_) check(KSPReset(ksp_), "KSPReset");
@@ -449,8 +454,19 @@ void PressureSolver::assemble(const MpsModel& m, const Particles& P, const Neigh
 /// multiple of ppe.preconditioner_lag, or the last solve took more than
 /// ppe.preconditioner_growth times the iterations of the solve that built it.
 bool PressureSolver::rebuild_due(long step) const {
+  // At least one iteration as the reference: a build solve that converged at once (water at
+  // rest) would otherwise make every later solve a rebuild.
   return !lagged_->built() || step % s_.preconditioner_lag == 0 ||
-         last_iterations_ > s_.preconditioner_growth * build_iterations_;
+         last_iterations_ > s_.preconditioner_growth * std::max<PetscInt>(build_iterations_, 1);
+}
+
+void PressureSolver::build_lagged() {
+  // Built on Ap, or on a copy of A: A's arrays are this step's, refilled by the next assembly,
+  // while the hierarchy (and the matrix it holds) lives on for the steps of the lag.
+  Mat copy = nullptr;
+  if (!Ap_) check(MatDuplicate(A_, MAT_COPY_VALUES, &copy), "MatDuplicate");
+  lagged_->build(Ap_ ? Ap_ : copy, row_ids_, row_sizes_);
+  if (copy) check(MatDestroy(&copy), "MatDestroy");  // the preconditioner holds it
 }
 
 PpeStats PressureSolver::solve(Particles& P, long step) {
@@ -461,6 +477,7 @@ PpeStats PressureSolver::solve(Particles& P, long step) {
     if (P.ppe_row[i] < 0 && !(surface_hydrostatic_ && P.kind[i] == kFluid && P.free_surface[i])) P.pressure[i] = 0.0;
   if (n_global_ == 0) {
     st.reason = KSP_CONVERGED_RTOL;
+    st.preconditioner_built = false;
     return st;
   }
   // One KSP for the run (method notes 3: reused across steps, previous pressure as the
@@ -477,13 +494,21 @@ PpeStats PressureSolver::solve(Particles& P, long step) {
   solved_global_ = n_global_;
   if (lagged_) {
     // The shell applies the hierarchy of the build step; this step's matrix is only CG's.
-    if (rebuild_) lagged_->build(Ap_ ? Ap_ : A_, row_ids_);
+    if (rebuild_) build_lagged();
     check(KSPSetOperators(ksp_, A_, A_), "KSPSetOperators");
   } else {
     check(KSPSetOperators(ksp_, A_, Ap_ ? Ap_ : A_), "KSPSetOperators");
   }
   check(KSPSolve(ksp_, b_, x_), "KSPSolve");
   check(KSPGetConvergedReason(ksp_, &st.reason), "KSPGetConvergedReason");
+  if (st.reason < 0 && lagged_ && !rebuild_) {
+    // The hierarchy of an earlier step failed this one: build one on this step's matrix and
+    // go on from the iterate reached (this step has no Ap: it is built on A).
+    rebuild_ = true;
+    build_lagged();
+    check(KSPSolve(ksp_, b_, x_), "KSPSolve");
+    check(KSPGetConvergedReason(ksp_, &st.reason), "KSPGetConvergedReason");
+  }
   check(KSPGetIterationNumber(ksp_, &st.iterations), "KSPGetIterationNumber");
   check(KSPGetResidualNorm(ksp_, &st.residual), "KSPGetResidualNorm");
   st.preconditioner_built = rebuild_;

@@ -20,8 +20,8 @@ struct ShiftingSettings {
   bool tangential = true;    ///< shifting.surface: tangential (Khayyer et al.) | none (no shift near the surface)
   /// shifting.min_density: particles whose PND is below this fraction of n0 (spray, a sheet a
   /// particle or two thick) are not shifted: their concentration gradient is that of the
-  /// missing neighbours, and a shift capped at shifting.limit each step carried them away.
-  double min_density = 0.5;
+  /// missing neighbours. 0: every fluid particle (Lind et al., Khayyer et al.).
+  double min_density = 0.0;
 };
 
 /// What shifting did to the owned fluid in one call: particles moved and the sum and largest

@@ -129,9 +129,11 @@ class PressureSolver {
   bool rebuild_ = true;  ///< this step builds the preconditioner
   PetscInt build_iterations_ = 0, last_iterations_ = 0;
   long builds_ = 0;
-  std::vector<int64_t> row_ids_;  ///< local row -> particle id (lagged_ only)
+  std::vector<int64_t> row_ids_;    ///< local row -> particle id (lagged_ only)
+  std::vector<double> row_sizes_;   ///< local row -> particle size (lagged_ only)
   std::vector<double> row_diag_;  ///< local row -> diagonal of A (lagged_ only)
   bool rebuild_due(long step) const;
+  void build_lagged();  ///< the lagged hierarchy on this step's Ap (or a copy of A)
   SplitCsr a_rows_, p_rows_;  ///< the arrays of A_ and Ap_
 };
 
