@@ -251,14 +251,24 @@ PetscInt PressureSolver::number_unknowns(Particles& P, const HaloPlan& halo) {
 
 namespace {
 
-/// Sort the entries [b, e) of a CSR row by column, carrying the values.
+/// Sort the entries [b, e) of a CSR row by column, carrying the values. A row is its owned
+/// neighbours in column order, then its ghosts (periodic images, at 1 rank in the diagonal
+/// block too): only the part after the first break in the order is sorted, then merged with
+/// the sorted part before it. In the narrow periodic slices of the 3D dam break most rows
+/// have images, and sorting whole rows took 5.7% of a step (perf, MARIN slice, 1 rank).
 void sort_row(std::vector<PetscInt>& j, std::vector<PetscScalar>& a, std::size_t b, std::size_t e,
-              std::vector<std::pair<PetscInt, PetscScalar>>& scratch) {
-  if (std::is_sorted(j.begin() + b, j.begin() + e)) return;
+              std::vector<std::pair<PetscInt, PetscScalar>>& scratch,
+              std::vector<std::pair<PetscInt, PetscScalar>>& merged) {
+  const std::size_t head = static_cast<std::size_t>(std::is_sorted_until(j.begin() + b, j.begin() + e) - j.begin());
+  if (head == e) return;
   scratch.clear();
   for (std::size_t k = b; k < e; ++k) scratch.emplace_back(j[k], a[k]);
-  std::sort(scratch.begin(), scratch.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
-  for (std::size_t k = b; k < e; ++k) std::tie(j[k], a[k]) = scratch[k - b];
+  const auto by_column = [](const auto& x, const auto& y) { return x.first < y.first; };
+  const auto mid = scratch.begin() + static_cast<std::ptrdiff_t>(head - b);
+  std::sort(mid, scratch.end(), by_column);
+  merged.resize(scratch.size());
+  std::merge(scratch.begin(), mid, mid, scratch.end(), merged.begin(), by_column);
+  for (std::size_t k = b; k < e; ++k) std::tie(j[k], a[k]) = merged[k - b];
 }
 
 /// Sum the values of equal columns in the sorted entries [b, end) and keep one entry each.
@@ -321,8 +331,8 @@ void SplitCsr::end_row(PetscInt local_row, double diagonal, bool only_diagonal, 
     oa.resize(oj.size());
   }
   // Columns in increasing order, as PETSc's AIJ rows (and hypre's conversion) expect.
-  sort_row(dj, da, b, dj.size(), scratch_);
-  sort_row(oj, oa, static_cast<std::size_t>(oi.back()), oj.size(), scratch_);
+  sort_row(dj, da, b, dj.size(), scratch_, merged_);
+  sort_row(oj, oa, static_cast<std::size_t>(oi.back()), oj.size(), scratch_, merged_);
   // With a period under twice the pair radius a row meets a column twice (a particle and its
   // image): one entry per column. (Never its own row: the period is at least the pair radius.)
   if (merge) {

@@ -71,7 +71,7 @@ class SplitCsr {
   PetscInt begin_ = 0, end_ = 0;
   std::vector<PetscInt> di{0}, dj, oi{0}, oj;
   std::vector<PetscScalar> da, oa;
-  std::vector<std::pair<PetscInt, PetscScalar>> scratch_;
+  std::vector<std::pair<PetscInt, PetscScalar>> scratch_, merged_;
 };
 
 /// The assembled system of one step (matrix rows of this rank), kept for tests.
