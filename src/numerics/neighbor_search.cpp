@@ -22,6 +22,23 @@ int level_of(std::vector<double>& levels, double L) {
   return static_cast<int>(levels.size()) - 1;
 }
 
+/// Sort the first `count` entries of `v` (local indices): the owned ones (below `n_owned`) keep
+/// their order and are sorted only when it breaks (several levels); the ghosts are moved out,
+/// sorted and put after them. The result is the sorted list, as a sort of the whole would give.
+void sort_by_index(std::vector<int32_t>& v, std::size_t count, std::size_t n_owned, std::vector<int32_t>& ghosts) {
+  const auto begin = v.begin(), end = v.begin() + static_cast<std::ptrdiff_t>(count);
+  if (std::is_sorted(begin, end)) return;
+  ghosts.clear();
+  auto w = begin;
+  for (auto it = begin; it != end; ++it) {
+    if (static_cast<std::size_t>(*it) < n_owned) *w++ = *it;
+    else ghosts.push_back(*it);
+  }
+  if (!std::is_sorted(begin, w)) std::sort(begin, w);
+  std::sort(ghosts.begin(), ghosts.end());
+  std::copy(ghosts.begin(), ghosts.end(), w);
+}
+
 }  // namespace
 
 void build_neighbor_list(const Particles& P, const CellGrid& grid, double radius_factor,
@@ -85,7 +102,7 @@ void build_neighbor_list(const Particles& P, const CellGrid& grid, double radius
   // outcome: no branch on a test that passes a third to a half of the time. The search got 19%
   // faster in 3D and 46% over a whole 2D dam break, but 20% slower over the first 2D steps,
   // while the lattice's regular pattern is easy to predict (docs/performance.md, "What makes a step fast").
-  std::vector<int32_t> found(64), found_near(64);
+  std::vector<int32_t> found(64), found_near(64), ghosts;
   std::size_t visited = 0;
   const int dz = grid.dim == 3 ? 1 : 0;
   for (std::size_t i = 0; i < n; ++i) {
@@ -138,15 +155,17 @@ void build_neighbor_list(const Particles& P, const CellGrid& grid, double radius
     // neighbours come in increasing order (the assembly then has no row to sort), and the
     // order, hence every sum over neighbours, is a function of the rank's particle order.
     // Often sorted already: owned particles are sorted by cell and the cells are scanned in
-    // index order (1 rank, one level).
-    const auto found_end = found.begin() + static_cast<std::ptrdiff_t>(n_found);
-    if (!std::is_sorted(found.begin(), found_end)) std::sort(found.begin(), found_end);
-    out.index.insert(out.index.end(), found.begin(), found_end);
+    // index order (1 rank, one level). Ghosts (all after the owned) interleave with them cell by
+    // cell, as the periodic images do in nearly every list of a narrow slice: the owned part is
+    // kept in its order and the ghosts are sorted apart (perf: the whole sort was 3.3% of a
+    // MARIN slice step).
+    sort_by_index(found, n_found, n, ghosts);
+    out.index.insert(out.index.end(), found.begin(), found.begin() + static_cast<std::ptrdiff_t>(n_found));
     out.offset[i + 1] = out.index.size();
     if (with_near) {
-      const auto near_end = found_near.begin() + static_cast<std::ptrdiff_t>(n_near);
-      if (!std::is_sorted(found_near.begin(), near_end)) std::sort(found_near.begin(), near_end);
-      out.near_index.insert(out.near_index.end(), found_near.begin(), near_end);
+      sort_by_index(found_near, n_near, n, ghosts);
+      out.near_index.insert(out.near_index.end(), found_near.begin(),
+                            found_near.begin() + static_cast<std::ptrdiff_t>(n_near));
       out.near_offset[i + 1] = out.near_index.size();
     }
   }
