@@ -79,6 +79,20 @@ void check_step(const CaseParams& p) {
   expect_symmetric_preconditioner(sim.pressure_solver().ksp(), A);
 }
 
+/// Relative L2 difference of two pressure fields by particle id (all ranks).
+double relative_difference(const std::map<int64_t, double>& a, const std::map<int64_t, double>& b) {
+  EXPECT_EQ(a.size(), b.size());
+  double sums[2] = {0, 0};
+  for (const auto& [id, p] : a) {
+    const auto it = b.find(id);
+    const double q = it == b.end() ? 0.0 : it->second;
+    sums[0] += (p - q) * (p - q);
+    sums[1] += p * p;
+  }
+  MPI_Allreduce(MPI_IN_PLACE, sums, 2, MPI_DOUBLE, MPI_SUM, PETSC_COMM_WORLD);
+  return sums[1] > 0 ? std::sqrt(sums[0] / sums[1]) : 1.0;
+}
+
 /// Owned pressures by particle id after `steps` steps.
 std::map<int64_t, double> pressures_after(const CaseParams& p, int steps) {
   std::ostringstream log;
@@ -132,34 +146,8 @@ TEST(Ppe, SparsePreconditionerSolvesTheSameSystem) {
   const auto sparse = pressures_after(small_case("dambreak_2d.yaml", {"particles.spacing=0.008"}), 1);
   PetscOptionsClearValue(nullptr, "-pressure_ksp_rtol");
   ASSERT_EQ(full.size(), sparse.size());
-  double diff2 = 0, norm2 = 0;
-  for (const auto& [id, p] : full) {
-    diff2 += (p - sparse.at(id)) * (p - sparse.at(id));
-    norm2 += p * p;
-  }
-  double sums[2] = {diff2, norm2};
-  MPI_Allreduce(MPI_IN_PLACE, sums, 2, MPI_DOUBLE, MPI_SUM, PETSC_COMM_WORLD);
-  ASSERT_GT(sums[1], 0);
-  EXPECT_LT(std::sqrt(sums[0] / sums[1]), 1e-7);
+  EXPECT_LT(relative_difference(full, sparse), 1e-7);
 }
-
-namespace {
-
-/// Relative L2 difference of two pressure fields by particle id (all ranks).
-double relative_difference(const std::map<int64_t, double>& a, const std::map<int64_t, double>& b) {
-  EXPECT_EQ(a.size(), b.size());
-  double sums[2] = {0, 0};
-  for (const auto& [id, p] : a) {
-    const auto it = b.find(id);
-    const double q = it == b.end() ? 0.0 : it->second;
-    sums[0] += (p - q) * (p - q);
-    sums[1] += p * p;
-  }
-  MPI_Allreduce(MPI_IN_PLACE, sums, 2, MPI_DOUBLE, MPI_SUM, PETSC_COMM_WORLD);
-  return sums[1] > 0 ? std::sqrt(sums[0] / sums[1]) : 1.0;
-}
-
-}  // namespace
 
 TEST(Ppe, LaggedPreconditionerIsSymmetric) {
   // Steps 1-4 apply the hierarchy of step 0 to their own rows, matched by particle id (at 2

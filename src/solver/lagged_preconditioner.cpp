@@ -3,33 +3,24 @@
 #include "mrmps/solver/lagged_preconditioner.hpp"
 
 #include <algorithm>
-#include <string>
-
-#include "mrmps/errors.hpp"
 #include "mrmps/parallel/collective.hpp"
+#include "mrmps/solver/petsc_check.hpp"
 
 namespace mrmps {
-namespace {
-
-void check(PetscErrorCode ierr, const char* what) {
-  if (ierr) throw RunError(std::string("PETSc error in ") + what + " (code " + std::to_string(ierr) + ")");
-}
-
-}  // namespace
 
 LaggedPreconditioner::LaggedPreconditioner(KSP ksp) {
-  check(KSPGetPC(ksp, &pc_), "KSPGetPC");
-  check(PetscObjectReference(reinterpret_cast<PetscObject>(pc_)), "PetscObjectReference");
+  check_petsc(KSPGetPC(ksp, &pc_), "KSPGetPC");
+  check_petsc(PetscObjectReference(reinterpret_cast<PetscObject>(pc_)), "PetscObjectReference");
   MPI_Comm comm;
-  check(PetscObjectGetComm(reinterpret_cast<PetscObject>(ksp), &comm), "PetscObjectGetComm");
+  check_petsc(PetscObjectGetComm(reinterpret_cast<PetscObject>(ksp), &comm), "PetscObjectGetComm");
   PC shell;
-  check(PCCreate(comm, &shell), "PCCreate");
-  check(PCSetType(shell, PCSHELL), "PCSetType");
-  check(PCShellSetContext(shell, this), "PCShellSetContext");
-  check(PCShellSetApply(shell, apply_shell), "PCShellSetApply");
-  check(PCShellSetName(shell, "lagged preconditioner (ppe.preconditioner_lag)"), "PCShellSetName");
-  check(KSPSetPC(ksp, shell), "KSPSetPC");
-  check(PCDestroy(&shell), "PCDestroy");  // the KSP holds it
+  check_petsc(PCCreate(comm, &shell), "PCCreate");
+  check_petsc(PCSetType(shell, PCSHELL), "PCSetType");
+  check_petsc(PCShellSetContext(shell, this), "PCShellSetContext");
+  check_petsc(PCShellSetApply(shell, apply_shell), "PCShellSetApply");
+  check_petsc(PCShellSetName(shell, "lagged preconditioner (ppe.preconditioner_lag)"), "PCShellSetName");
+  check_petsc(KSPSetPC(ksp, shell), "KSPSetPC");
+  check_petsc(PCDestroy(&shell), "PCDestroy");  // the KSP holds it
 }
 
 LaggedPreconditioner::~LaggedPreconditioner() {
@@ -40,24 +31,24 @@ LaggedPreconditioner::~LaggedPreconditioner() {
 }
 
 void LaggedPreconditioner::drop_scatter() {
-  if (scatter_) check(VecScatterDestroy(&scatter_), "VecScatterDestroy");
+  if (scatter_) check_petsc(VecScatterDestroy(&scatter_), "VecScatterDestroy");
 }
 
 void LaggedPreconditioner::reset() {
   drop_scatter();
   if (!built_) return;
-  check(PCReset(pc_), "PCReset");
-  check(VecDestroy(&x_built_), "VecDestroy");
-  check(VecDestroy(&y_built_), "VecDestroy");
+  check_petsc(PCReset(pc_), "PCReset");
+  check_petsc(VecDestroy(&x_built_), "VecDestroy");
+  check_petsc(VecDestroy(&y_built_), "VecDestroy");
   built_ = false;
 }
 
 void LaggedPreconditioner::build(Mat pmat, const std::vector<int64_t>& row_ids, const std::vector<double>& row_sizes) {
   reset();
-  check(PCSetOperators(pc_, pmat, pmat), "PCSetOperators");
-  check(PCSetUp(pc_), "PCSetUp");
-  check(MatCreateVecs(pmat, &x_built_, &y_built_), "MatCreateVecs");
-  check(VecGetOwnershipRange(x_built_, &built_begin_, nullptr), "VecGetOwnershipRange");
+  check_petsc(PCSetOperators(pc_, pmat, pmat), "PCSetOperators");
+  check_petsc(PCSetUp(pc_), "PCSetUp");
+  check_petsc(MatCreateVecs(pmat, &x_built_, &y_built_), "MatCreateVecs");
+  check_petsc(VecGetOwnershipRange(x_built_, &built_begin_, nullptr), "VecGetOwnershipRange");
   built_ids_.resize(row_ids.size());
   for (std::size_t k = 0; k < row_ids.size(); ++k) built_ids_[k] = {row_ids[k], static_cast<PetscInt>(k)};
   std::sort(built_ids_.begin(), built_ids_.end());

@@ -9,12 +9,10 @@
 #include <cctype>
 #include <sstream>
 
+#include "mrmps/solver/petsc_check.hpp"
+
 namespace mrmps {
 namespace {
-
-void check(PetscErrorCode ierr, const char* what) {
-  if (ierr) throw RunError(std::string("PETSc error in ") + what + " (code " + std::to_string(ierr) + ")");
-}
 
 /// A lagged step whose rows have no match in the build step for more than this fraction of
 /// the unknowns builds a fresh hierarchy instead (docs/performance.md, "The lagged preconditioner").
@@ -51,7 +49,7 @@ const HypreDefault kHypreDefaults[] = {
 /// True when the options database has `name`.
 static bool option_set(const char* name) {
   PetscBool set = PETSC_FALSE;
-  check(PetscOptionsHasName(nullptr, nullptr, name, &set), "PetscOptionsHasName");
+  check_petsc(PetscOptionsHasName(nullptr, nullptr, name, &set), "PetscOptionsHasName");
   return set;
 }
 
@@ -66,7 +64,7 @@ static std::vector<std::string>& inserted_hypre_defaults() {
 static void insert_hypre_defaults() {
   for (const HypreDefault& d : kHypreDefaults) {
     if (option_set(d.name) || (d.unless && option_set(d.unless))) continue;
-    check(PetscOptionsSetValue(nullptr, d.name, d.value), "PetscOptionsSetValue");
+    check_petsc(PetscOptionsSetValue(nullptr, d.name, d.value), "PetscOptionsSetValue");
     inserted_hypre_defaults().push_back(d.name + 1);
   }
 }
@@ -77,26 +75,26 @@ static void insert_hypre_defaults() {
 static KSP create_pressure_ksp(MPI_Comm comm, PetscOptions options = nullptr) {
   insert_hypre_defaults();
   KSP ksp;
-  check(KSPCreate(comm, &ksp), "KSPCreate");
-  if (options) check(PetscObjectSetOptions(reinterpret_cast<PetscObject>(ksp), options), "PetscObjectSetOptions");
-  check(KSPSetOptionsPrefix(ksp, "pressure_"), "KSPSetOptionsPrefix");
-  check(KSPSetType(ksp, KSPCG), "KSPSetType");
+  check_petsc(KSPCreate(comm, &ksp), "KSPCreate");
+  if (options) check_petsc(PetscObjectSetOptions(reinterpret_cast<PetscObject>(ksp), options), "PetscObjectSetOptions");
+  check_petsc(KSPSetOptionsPrefix(ksp, "pressure_"), "KSPSetOptionsPrefix");
+  check_petsc(KSPSetType(ksp, KSPCG), "KSPSetType");
   PC pc;
-  check(KSPGetPC(ksp, &pc), "KSPGetPC");
-  check(PCSetType(pc, PCHYPRE), "PCSetType");
-  check(PCHYPRESetType(pc, "boomeramg"), "PCHYPRESetType");
-  check(KSPSetTolerances(ksp, 1e-8, 1e-50, 1e5, 1000), "KSPSetTolerances");
-  check(KSPSetInitialGuessNonzero(ksp, PETSC_TRUE), "KSPSetInitialGuessNonzero");
-  check(KSPSetFromOptions(ksp), "KSPSetFromOptions");
+  check_petsc(KSPGetPC(ksp, &pc), "KSPGetPC");
+  check_petsc(PCSetType(pc, PCHYPRE), "PCSetType");
+  check_petsc(PCHYPRESetType(pc, "boomeramg"), "PCHYPRESetType");
+  check_petsc(KSPSetTolerances(ksp, 1e-8, 1e-50, 1e5, 1000), "KSPSetTolerances");
+  check_petsc(KSPSetInitialGuessNonzero(ksp, PETSC_TRUE), "KSPSetInitialGuessNonzero");
+  check_petsc(KSPSetFromOptions(ksp), "KSPSetFromOptions");
   return ksp;
 }
 
 /// True when the KSP's preconditioner is hypre (BoomerAMG by default).
 static bool pc_is_hypre(KSP ksp) {
   PC pc;
-  check(KSPGetPC(ksp, &pc), "KSPGetPC");
+  check_petsc(KSPGetPC(ksp, &pc), "KSPGetPC");
   PetscBool hypre = PETSC_FALSE;
-  check(PetscObjectTypeCompare(reinterpret_cast<PetscObject>(pc), PCHYPRE, &hypre), "PetscObjectTypeCompare");
+  check_petsc(PetscObjectTypeCompare(reinterpret_cast<PetscObject>(pc), PCHYPRE, &hypre), "PetscObjectTypeCompare");
   return hypre;
 }
 
@@ -140,17 +138,17 @@ std::string try_pressure_ksp(MPI_Comm comm, PetscOptions options) {
   KSP ksp = nullptr;
   bool failed = false;
   try {
-    check(MatCreateAIJ(comm, 1, 1, PETSC_DETERMINE, PETSC_DETERMINE, 1, nullptr, 0, nullptr, &A), "MatCreateAIJ");
-    check(MatSetValue(A, rank, rank, 1.0, INSERT_VALUES), "MatSetValue");
-    check(MatAssemblyBegin(A, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
-    check(MatAssemblyEnd(A, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
-    check(MatCreateVecs(A, &x, &b), "MatCreateVecs");
-    check(VecSet(b, 1.0), "VecSet");
-    check(VecSet(x, 0.0), "VecSet");
+    check_petsc(MatCreateAIJ(comm, 1, 1, PETSC_DETERMINE, PETSC_DETERMINE, 1, nullptr, 0, nullptr, &A), "MatCreateAIJ");
+    check_petsc(MatSetValue(A, rank, rank, 1.0, INSERT_VALUES), "MatSetValue");
+    check_petsc(MatAssemblyBegin(A, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
+    check_petsc(MatAssemblyEnd(A, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
+    check_petsc(MatCreateVecs(A, &x, &b), "MatCreateVecs");
+    check_petsc(VecSet(b, 1.0), "VecSet");
+    check_petsc(VecSet(x, 0.0), "VecSet");
     ksp = create_pressure_ksp(comm, options);
-    check(KSPSetOperators(ksp, A, A), "KSPSetOperators");
-    check(KSPSetUp(ksp), "KSPSetUp");
-    check(KSPSolve(ksp, b, x), "KSPSolve");
+    check_petsc(KSPSetOperators(ksp, A, A), "KSPSetOperators");
+    check_petsc(KSPSetUp(ksp), "KSPSetUp");
+    check_petsc(KSPSolve(ksp, b, x), "KSPSolve");
   } catch (const RunError& e) {
     failed = true;
     if (error.empty()) error = e.what();
@@ -166,7 +164,7 @@ std::string try_pressure_ksp(MPI_Comm comm, PetscOptions options) {
 /// The options of the global database as (name without the dash, value) pairs, in order.
 std::vector<std::pair<std::string, std::string>> all_options() {
   char* text = nullptr;
-  check(PetscOptionsGetAll(nullptr, &text), "PetscOptionsGetAll");
+  check_petsc(PetscOptionsGetAll(nullptr, &text), "PetscOptionsGetAll");
   std::istringstream in(text ? text : "");
   PetscFree(text);
   std::vector<std::pair<std::string, std::string>> out;
@@ -189,10 +187,10 @@ void check_pressure_options(MPI_Comm comm) {
     // them alone rejects.
     const auto options = all_options();
     PetscOptions some;
-    check(PetscOptionsCreate(&some), "PetscOptionsCreate");
+    check_petsc(PetscOptionsCreate(&some), "PetscOptionsCreate");
     std::string culprit;
     for (const auto& [name, value] : options) {
-      check(PetscOptionsSetValue(some, ("-" + name).c_str(), value.empty() ? nullptr : value.c_str()),
+      check_petsc(PetscOptionsSetValue(some, ("-" + name).c_str(), value.empty() ? nullptr : value.c_str()),
             "PetscOptionsSetValue");
       if (!try_pressure_ksp(comm, some).empty()) {
         culprit = "-" + name + (value.empty() ? "" : " " + value);
@@ -209,7 +207,7 @@ void check_pressure_options(MPI_Comm comm) {
   PetscInt n;
   char** names;
   char** values;
-  check(PetscOptionsLeftGet(nullptr, &n, &names, &values), "PetscOptionsLeftGet");
+  check_petsc(PetscOptionsLeftGet(nullptr, &n, &names, &values), "PetscOptionsLeftGet");
   for (PetscInt k = 0; k < n; ++k) {
     const std::string name = names[k];
     // Options that PETSc reads itself at finalisation or that only steer diagnostics.
@@ -350,7 +348,7 @@ Mat SplitCsr::create(MPI_Comm comm, PetscInt n_global) {
   // PETSc keeps pointers to the arrays (no copy): they must not change until MatDestroy.
   const PetscInt n = end_ - begin_;
   Mat A;
-  check(MatCreateMPIAIJWithSplitArrays(comm, n, n, n_global, n_global, di.data(), dj.data(), da.data(), oi.data(),
+  check_petsc(MatCreateMPIAIJWithSplitArrays(comm, n, n, n_global, n_global, di.data(), dj.data(), da.data(), oi.data(),
                                        oj.data(), oa.data(), &A),
         "MatCreateMPIAIJWithSplitArrays");
   return A;
@@ -377,11 +375,10 @@ void PressureSolver::assemble(const MpsModel& m, const Particles& P, const Neigh
   if (!rebuild_) {
     // Rows the hierarchy has not seen (off the surface since the build, split, merged) take
     // Jacobi; each costs about an iteration, so many of them call for a build.
-    const long long unmatched = lagged_->match(comm_, row_begin_, row_ids_, row_sizes_,
-                                               static_cast<long long>(kMaxUnmatched * n_global_));
-    rebuild_ = unmatched > kMaxUnmatched * n_global_;
+    const auto most = static_cast<long long>(kMaxUnmatched * n_global_);
+    rebuild_ = lagged_->match(comm_, row_begin_, row_ids_, row_sizes_, most) > most;
   }
-  if (hypre_) check(KSPReset(ksp_), "KSPReset");
+  if (hypre_) check_petsc(KSPReset(ksp_), "KSPReset");
   if (lagged_ && rebuild_) lagged_->reset();
   if (A_) MatDestroy(&A_);
   if (Ap_) MatDestroy(&Ap_);
@@ -447,17 +444,17 @@ void PressureSolver::assemble(const MpsModel& m, const Particles& P, const Neigh
   A_ = a_rows_.create(comm_, n_global_);
   if (sparse_pc) Ap_ = p_rows_.create(comm_, n_global_);
   if (!rebuild_) lagged_->set_diagonal(row_diag_);
-  check(MatCreateVecs(A_, &x_, &b_), "MatCreateVecs");
+  check_petsc(MatCreateVecs(A_, &x_, &b_), "MatCreateVecs");
   PetscScalar* b;
   PetscScalar* x;
-  check(VecGetArray(b_, &b), "VecGetArray");
-  check(VecGetArray(x_, &x), "VecGetArray");
+  check_petsc(VecGetArray(b_, &b), "VecGetArray");
+  check_petsc(VecGetArray(x_, &x), "VecGetArray");
   for (PetscInt k = 0; k < n_local_; ++k) {
     b[k] = rhs[k];
     x[k] = P.pressure[row_particle_[k]];
   }
-  check(VecRestoreArray(b_, &b), "VecRestoreArray");
-  check(VecRestoreArray(x_, &x), "VecRestoreArray");
+  check_petsc(VecRestoreArray(b_, &b), "VecRestoreArray");
+  check_petsc(VecRestoreArray(x_, &x), "VecRestoreArray");
 }
 
 /// A fresh hierarchy is due: none yet (the first solve of a run or a restart), `step` a
@@ -474,9 +471,9 @@ void PressureSolver::build_lagged() {
   // Built on Ap, or on a copy of A: A's arrays are this step's, refilled by the next assembly,
   // while the hierarchy (and the matrix it holds) lives on for the steps of the lag.
   Mat copy = nullptr;
-  if (!Ap_) check(MatDuplicate(A_, MAT_COPY_VALUES, &copy), "MatDuplicate");
+  if (!Ap_) check_petsc(MatDuplicate(A_, MAT_COPY_VALUES, &copy), "MatDuplicate");
   lagged_->build(Ap_ ? Ap_ : copy, row_ids_, row_sizes_);
-  if (copy) check(MatDestroy(&copy), "MatDestroy");  // the preconditioner holds it
+  if (copy) check_petsc(MatDestroy(&copy), "MatDestroy");  // the preconditioner holds it
 }
 
 PpeStats PressureSolver::solve(Particles& P, long step) {
@@ -497,7 +494,7 @@ PpeStats PressureSolver::solve(Particles& P, long step) {
   // (GAMG keeps the sizes of its inner solvers through KSPReset) get a fresh KSP, configured
   // from the same defaults and options, when the number of unknowns changes.
   if (!hypre_ && (n_local_ != solved_local_ || n_global_ != solved_global_)) {
-    check(KSPDestroy(&ksp_), "KSPDestroy");
+    check_petsc(KSPDestroy(&ksp_), "KSPDestroy");
     ksp_ = create_pressure_ksp(comm_);
   }
   solved_local_ = n_local_;
@@ -505,22 +502,22 @@ PpeStats PressureSolver::solve(Particles& P, long step) {
   if (lagged_) {
     // The shell applies the hierarchy of the build step; this step's matrix is only CG's.
     if (rebuild_) build_lagged();
-    check(KSPSetOperators(ksp_, A_, A_), "KSPSetOperators");
+    check_petsc(KSPSetOperators(ksp_, A_, A_), "KSPSetOperators");
   } else {
-    check(KSPSetOperators(ksp_, A_, Ap_ ? Ap_ : A_), "KSPSetOperators");
+    check_petsc(KSPSetOperators(ksp_, A_, Ap_ ? Ap_ : A_), "KSPSetOperators");
   }
-  check(KSPSolve(ksp_, b_, x_), "KSPSolve");
-  check(KSPGetConvergedReason(ksp_, &st.reason), "KSPGetConvergedReason");
+  check_petsc(KSPSolve(ksp_, b_, x_), "KSPSolve");
+  check_petsc(KSPGetConvergedReason(ksp_, &st.reason), "KSPGetConvergedReason");
   if (st.reason < 0 && lagged_ && !rebuild_) {
     // The hierarchy of an earlier step failed this one: build one on this step's matrix and
     // go on from the iterate reached (this step has no Ap: it is built on A).
     rebuild_ = true;
     build_lagged();
-    check(KSPSolve(ksp_, b_, x_), "KSPSolve");
-    check(KSPGetConvergedReason(ksp_, &st.reason), "KSPGetConvergedReason");
+    check_petsc(KSPSolve(ksp_, b_, x_), "KSPSolve");
+    check_petsc(KSPGetConvergedReason(ksp_, &st.reason), "KSPGetConvergedReason");
   }
-  check(KSPGetIterationNumber(ksp_, &st.iterations), "KSPGetIterationNumber");
-  check(KSPGetResidualNorm(ksp_, &st.residual), "KSPGetResidualNorm");
+  check_petsc(KSPGetIterationNumber(ksp_, &st.iterations), "KSPGetIterationNumber");
+  check_petsc(KSPGetResidualNorm(ksp_, &st.residual), "KSPGetResidualNorm");
   st.preconditioner_built = rebuild_;
   if (rebuild_) {
     ++builds_;
@@ -535,13 +532,13 @@ PpeStats PressureSolver::solve(Particles& P, long step) {
     throw RunError(msg.str());
   }
   const PetscScalar* x;
-  check(VecGetArrayRead(x_, &x), "VecGetArrayRead");
+  check_petsc(VecGetArrayRead(x_, &x), "VecGetArrayRead");
   for (PetscInt k = 0; k < n_local_; ++k) {
     double p = x[k];
     if (s.clamp_negative && p < 0) p = 0;
     P.pressure[row_particle_[k]] = p;
   }
-  check(VecRestoreArrayRead(x_, &x), "VecRestoreArrayRead");
+  check_petsc(VecRestoreArrayRead(x_, &x), "VecRestoreArrayRead");
   return st;
 }
 
